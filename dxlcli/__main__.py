@@ -1,0 +1,3 @@
+from dxlcli.cli import main
+
+main()

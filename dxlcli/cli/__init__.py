@@ -1,0 +1,113 @@
+"""The `dxl` command: a lazy root group, so --help and TAB completion stay fast.
+
+Only click is imported here; each command module (and rich, yaml, serial) loads
+when that command runs. A DxlError becomes "Error: <message>" and its exit
+code; anything else is a bug: one line, exit 70, or a traceback with --debug.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+from typing import Any, Dict, List, Optional
+
+import click
+
+from dxlcli import __version__
+from dxlcli.errors import EXIT_CODES, EXIT_INTERNAL, DxlError
+
+# command name -> "module:attribute"; the order is the order of --help
+COMMANDS: Dict[str, str] = {
+    "frame": "dxlcli.cli.cmd_frame:frame",
+}
+
+
+def _exit_code_help() -> str:
+    lines = ["\b", "Exit codes:"]
+    lines += [f"  {code:<3} {meaning}" for code, meaning in EXIT_CODES.items()]
+    return "\n".join(lines)
+
+
+class CommandFailed(click.ClickException):
+    """A DxlError on its way out: click prints "Error: ..." and exits with its code."""
+
+    def __init__(self, error: DxlError) -> None:
+        super().__init__(str(error))
+        self.exit_code = error.exit_code
+
+
+class LazyGroup(click.Group):
+    """A group whose subcommands are imported on first use (click docs, "LazyGroup")."""
+
+    def __init__(self, *args: Any, lazy_commands: Optional[Dict[str, str]] = None, **kwargs: Any) -> None:
+        super().__init__(*args, **kwargs)
+        self.lazy_commands = lazy_commands or {}
+
+    def list_commands(self, ctx: click.Context) -> List[str]:
+        return list(self.lazy_commands) + sorted(super().list_commands(ctx))
+
+    def get_command(self, ctx: click.Context, cmd_name: str) -> Optional[click.Command]:
+        target = self.lazy_commands.get(cmd_name)
+        if target is None:
+            return super().get_command(ctx, cmd_name)
+        module_name, attribute = target.split(":")
+        return getattr(importlib.import_module(module_name), attribute)
+
+    def format_commands(self, ctx: click.Context, formatter: click.HelpFormatter) -> None:
+        # short help from each command's first docstring line, without importing them all
+        rows = [(name, COMMAND_SUMMARIES.get(name, "")) for name in self.list_commands(ctx)]
+        if rows:
+            with formatter.section("Commands"):
+                formatter.write_dl(rows)
+
+
+class RootGroup(LazyGroup):
+    def invoke(self, ctx: click.Context) -> Any:
+        try:
+            return super().invoke(ctx)
+        except DxlError as error:
+            if ctx.obj and ctx.obj.get("debug"):
+                raise
+            raise CommandFailed(error) from error
+        except (click.exceptions.ClickException, click.exceptions.Exit, click.exceptions.Abort):
+            raise
+        except (KeyboardInterrupt, SystemExit, BrokenPipeError):
+            raise
+        except Exception as error:  # a bug: say so in one line
+            if ctx.obj and ctx.obj.get("debug"):
+                raise
+            message = f"internal error: {type(error).__name__}: {error}; rerun with --debug and report it"
+            click.echo(f"Error: {message}", err=True)
+            ctx.exit(EXIT_INTERNAL)
+
+
+COMMAND_SUMMARIES: Dict[str, str] = {
+    "frame": "Build packets as hex, or decode hex/binary captures.",
+}
+
+
+@click.group(
+    cls=RootGroup,
+    lazy_commands=COMMANDS,
+    epilog=_exit_code_help(),
+    context_settings={"help_option_names": ["-h", "--help"], "max_content_width": 100},
+)
+@click.version_option(__version__, "-V", "--version", prog_name="dxl", message="%(prog)s %(version)s")
+@click.option("--debug", is_flag=True, help="Show tracebacks instead of one-line errors.")
+@click.pass_context
+def cli(ctx: click.Context, debug: bool) -> None:
+    """dxlcli: a bench tool for ROBOTIS DYNAMIXEL servos (Protocol 2.0).
+
+    Try it with no hardware: every command takes --port sim:// (a simulated bus).
+    """
+    ctx.ensure_object(dict)
+    ctx.obj["debug"] = debug
+
+
+def main() -> None:
+    """Console entry point."""
+    try:
+        cli(prog_name="dxl")
+    except BrokenPipeError:  # `dxl ... | head`
+        sys.stderr.close()
+        sys.exit(0)

@@ -1,0 +1,205 @@
+"""Load the control-table YAML files into ControlTables, checking them as it goes.
+
+``yaml.safe_load`` semantics only (the C loader when PyYAML has it: the same
+safe subset, faster). Errors name the file and the key. yaml is imported on
+first use, never at start-up.
+"""
+
+from __future__ import annotations
+
+import functools
+import os
+from pathlib import Path
+from typing import Any, Callable, Dict, Iterable, List, Optional
+
+from dxlcli.errors import InputError
+from dxlcli.registry.table import EEPROM, RAM, ControlTable, Item, normalise
+
+MODELS_DIR = Path(__file__).with_name("models")
+ITEM_KEYS = ("name", "address", "size", "access", "area", "initial", "min", "max", "unit", "scale", "signed", "description")
+OPTIONAL_ITEM_KEYS = ("count", "first", "limited_by")
+OVERRIDABLE = ("initial", "min", "max", "unit", "scale", "signed", "description", "access", "limited_by")
+UNITS = {"deg", "rpm", "rev/min^2", "mA", "A", "V", "degC", "%", "us", "ms", "s", None}
+
+
+def _safe_load(text: str) -> Any:
+    import yaml
+
+    loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+    return yaml.load(text, Loader=loader)  # noqa: S506 - a SafeLoader, never the full one
+
+
+class _Checker:
+    def __init__(self, path: Path) -> None:
+        self.path = path
+
+    def fail(self, where: str, message: str) -> InputError:
+        return InputError(f"control table {self.path.name}: {where}: {message}")
+
+    def require(self, mapping: Dict[str, Any], key: str, kind: type, where: str) -> Any:
+        if not isinstance(mapping, dict) or key not in mapping:
+            raise self.fail(where, f"missing '{key}'")
+        value = mapping[key]
+        if not isinstance(value, kind):
+            raise self.fail(f"{where}.{key}", f"expected {kind.__name__}, got {value!r}")
+        return value
+
+
+def _expand_items(raw_items: List[Dict[str, Any]], check: _Checker) -> List[Dict[str, Any]]:
+    items = []
+    for index, raw in enumerate(raw_items):
+        where = f"items[{index}]"
+        if not isinstance(raw, dict):
+            raise check.fail(where, "expected a mapping")
+        for key in ITEM_KEYS:
+            if key not in raw:
+                raise check.fail(f"{where} ({raw.get('name')})", f"missing '{key}'")
+        unknown = set(raw) - set(ITEM_KEYS) - set(OPTIONAL_ITEM_KEYS)
+        if unknown:
+            raise check.fail(f"{where} ({raw['name']})", f"unknown key(s) {sorted(unknown)}")
+        if raw["access"] not in ("R", "RW", "W"):
+            raise check.fail(f"{where} ({raw['name']}).access", f"{raw['access']!r} is not R, RW or W")
+        if raw["area"] not in (EEPROM, RAM):
+            raise check.fail(f"{where} ({raw['name']}).area", f"{raw['area']!r} is not EEPROM or RAM")
+        if raw["unit"] not in UNITS:
+            raise check.fail(f"{where} ({raw['name']}).unit", f"unknown unit {raw['unit']!r}")
+        if not isinstance(raw["address"], int) or not isinstance(raw["size"], int) or raw["size"] < 1:
+            raise check.fail(f"{where} ({raw['name']})", "address and size must be whole numbers, size >= 1")
+        count = raw.get("count")
+        if count is None:
+            items.append({k: raw[k] for k in ITEM_KEYS + ("limited_by",) if k in raw})
+            continue
+        first = raw.get("first", 1)
+        for k in range(count):
+            copy = {key: raw[key] for key in ITEM_KEYS + ("limited_by",) if key in raw}
+            copy["name"] = f"{raw['name']} {first + k}"
+            copy["address"] = raw["address"] + k * raw["size"]
+            copy["base_name"] = raw["name"]
+            items.append(copy)
+    return items
+
+
+def _build_model(model: Dict[str, Any], items: List[Dict[str, Any]], doc: Dict[str, Any], check: _Checker, where: str) -> ControlTable:
+    name = check.require(model, "name", str, where)
+    number = check.require(model, "number", int, where)
+    omit = set(model.get("omit") or [])
+    overrides = model.get("overrides") or {}
+    known = {i["name"] for i in items} | {i.get("base_name") for i in items}
+    for missing in sorted((omit | set(overrides)) - known):
+        raise check.fail(f"{where} ({name})", f"omit/overrides name unknown item {missing!r}")
+    built = []
+    for raw in items:
+        if raw["name"] in omit or raw.get("base_name") in omit:
+            continue
+        fields = {k: v for k, v in raw.items() if k != "base_name"}
+        for key in (raw.get("base_name"), raw["name"]):
+            for field, value in (overrides.get(key) or {}).items():
+                if field not in OVERRIDABLE:
+                    raise check.fail(f"{where} ({name}).overrides.{key}", f"cannot override '{field}'")
+                fields[field] = value
+        fields["description"] = fields.get("description") or ""
+        built.append(Item(**fields))
+    table = ControlTable(
+        model=name,
+        number=number,
+        family=doc["family"],
+        items=tuple(built),
+        baud_rates={int(k): int(v) for k, v in (doc.get("baud_rates") or {}).items()},
+        operating_modes={int(k): str(v) for k, v in (doc.get("operating_modes") or {}).items()},
+        hardware_error_bits={int(k): str(v) for k, v in (doc.get("hardware_error_bits") or {}).items()},
+        source=check.path.name,
+        notes=model.get("notes"),
+    )
+    _check_layout(table, check, f"{where} ({name})")
+    return table
+
+
+def _check_layout(table: ControlTable, check: _Checker, where: str) -> None:
+    names = set()
+    previous: Optional[Item] = None
+    for item in table.items:
+        if item.name in names:
+            raise check.fail(where, f"item name {item.name!r} appears twice")
+        names.add(item.name)
+        if previous is not None and item.address < previous.end:
+            raise check.fail(where, f"{item.name!r} at {item.address} overlaps {previous.name!r} ({previous.address}+{previous.size})")
+        previous = item
+
+
+class ModelEntry:
+    """A model found in a data file; its ControlTable is built (and checked) on first use."""
+
+    def __init__(self, name: str, number: int, family: str, path: Path, build: "Callable[[], ControlTable]") -> None:
+        self.name, self.number, self.family, self.path = name, number, family, path
+        self._build = build
+        self._table: Optional[ControlTable] = None
+
+    @property
+    def table(self) -> ControlTable:
+        if self._table is None:
+            self._table = self._build()
+        return self._table
+
+
+def load_file(path: Path) -> List[ModelEntry]:
+    """The models of one data file (tables built lazily).
+
+    Raises:
+        InputError: the file is not valid YAML or breaks a rule; the message names file and key.
+    """
+    check = _Checker(path)
+    try:
+        doc = _safe_load(path.read_text(encoding="utf-8"))
+    except OSError as error:
+        raise check.fail("file", error.strerror or str(error)) from None
+    except Exception as error:  # yaml.YAMLError, kept lazy
+        raise check.fail("YAML", str(error).splitlines()[0]) from None
+    if not isinstance(doc, dict):
+        raise check.fail("top level", "expected a mapping")
+    family = check.require(doc, "family", str, "top level")
+    check.require(doc, "baud_rates", dict, "top level")
+    raw_items = check.require(doc, "items", list, "top level")
+    models = check.require(doc, "models", list, "top level")
+    expanded: List[List[Dict[str, Any]]] = []
+
+    def items() -> List[Dict[str, Any]]:
+        if not expanded:
+            expanded.append(_expand_items(raw_items, check))
+        return expanded[0]
+
+    entries = []
+    for index, model in enumerate(models):
+        where = f"models[{index}]"
+        name = check.require(model, "name", str, where)
+        number = check.require(model, "number", int, where)
+        build = functools.partial(lambda m, w: _build_model(m, items(), doc, check, w), model, where)
+        entries.append(ModelEntry(name, number, family, path, build))
+    return entries
+
+
+def model_files(extra_dirs: Iterable[str] = ()) -> List[Path]:
+    """The packaged data files, then any in DXL_MODELS_PATH folders (later ones win)."""
+    dirs = [MODELS_DIR] + [Path(d) for d in extra_dirs if d]
+    files: List[Path] = []
+    for folder in dirs:
+        files += sorted(folder.glob("*.yaml"))
+    return files
+
+
+def load_all(extra_dirs: Optional[Iterable[str]] = None) -> List[ModelEntry]:
+    """Every model of every data file, checked for unique numbers and names."""
+    if extra_dirs is None:
+        extra_dirs = os.environ.get("DXL_MODELS_PATH", "").split(os.pathsep)
+    entries: List[ModelEntry] = []
+    by_number: Dict[Any, ModelEntry] = {}
+    by_name: Dict[Any, ModelEntry] = {}
+    for path in model_files(extra_dirs):
+        for entry in load_file(path):
+            for key, index, label in ((entry.number, by_number, "model number"), (normalise(entry.name), by_name, "model name")):
+                if key in index:
+                    raise InputError(
+                        f"control table {path.name}: {label} {key} of {entry.name} is also in {index[key].path.name}"
+                    )
+                index[key] = entry
+            entries.append(entry)
+    return entries
