@@ -53,14 +53,20 @@ class FastReply:
         return tuple(good)
 
 
-def encode_fast_reply(slots: Sequence[Tuple[int, int, bytes]]) -> bytes:
-    """Wire bytes of a combined reply from ``[(servo_id, error, data), ...]``."""
+def encode_fast_reply(slots: Sequence[Tuple[int, int, bytes]], declared_length: Optional[int] = None) -> bytes:
+    """Wire bytes of a combined reply from ``[(servo_id, error, data), ...]``.
+
+    ``declared_length`` sets the length field to more than these slots fill:
+    what the wire carries when a later device never answered (the chain is cut).
+    """
     if not slots:
         raise InputError("a fast reply needs at least one slot")
-    body_len = 1 + sum(len(data) + 4 for _, _, data in slots)
+    body_len = 1 + sum(len(data) + 4 for _, _, data in slots) - 2
+    if declared_length is not None:
+        body_len = declared_length - 2
     if body_len + 2 > MAX_LENGTH_FIELD:
         raise InputError("fast reply too long for the length field")
-    out = bytearray(HEADER + bytes((BROADCAST_ID,)) + struct.pack("<H", body_len) + bytes((Instruction.STATUS,)))
+    out = bytearray(HEADER + bytes((BROADCAST_ID,)) + struct.pack("<H", body_len + 2) + bytes((Instruction.STATUS,)))
     for servo_id, error, data in slots:
         check_id(servo_id, broadcast=False)
         out += bytes((error & 0xFF, servo_id)) + bytes(data)

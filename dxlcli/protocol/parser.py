@@ -93,6 +93,21 @@ class StreamParser:
         """Bytes held back, waiting for the rest of a packet."""
         return len(self._buf)
 
+    def wanted(self) -> int:
+        """How many more bytes would complete the packet being received (at least 1).
+
+        Lets a reader ask the port for exactly that much, instead of spinning
+        or waiting for a length that an error status (shorter) never reaches.
+        """
+        buf = self._buf
+        idx = _header_at(buf, 0, len(buf))
+        if idx < 0:
+            return 10  # nothing started: the shortest packet
+        if idx + 7 > len(buf):
+            return idx + 10 - len(buf)
+        length = buf[idx + 5] | (buf[idx + 6] << 8)
+        return max(1, idx + 7 + length - len(buf))
+
     def feed(self, data: bytes) -> List[Event]:
         """Add bytes; return the events they complete."""
         self._buf += data

@@ -18,6 +18,30 @@ EEPROM = "EEPROM"
 RAM = "RAM"
 
 
+# Items that tools need by role, with the spellings families use for them.
+ROLES: Dict[str, Tuple[str, ...]] = {
+    "model_number": ("Model Number",),
+    "firmware": ("Firmware Version",),
+    "id": ("ID",),
+    "baud": ("Baud Rate", "Baud Rate (Bus)"),
+    "return_delay": ("Return Delay Time",),
+    "operating_mode": ("Operating Mode",),
+    "torque": ("Torque Enable",),
+    "status_return_level": ("Status Return Level",),
+    "registered": ("Registered Instruction", "Registered"),
+    "hardware_error": ("Hardware Error Status",),
+    "goal_position": ("Goal Position",),
+    "present_position": ("Present Position",),
+    "present_velocity": ("Present Velocity", "Present Speed"),
+    "profile_velocity": ("Profile Velocity", "Moving Speed"),
+    "moving": ("Moving",),
+    "moving_threshold": ("Moving Threshold",),
+    "temperature": ("Present Temperature",),
+    "voltage": ("Present Input Voltage", "Present Voltage"),
+    "homing_offset": ("Homing Offset",),
+}
+
+
 def normalise(name: str) -> str:
     """The lookup key of an item or model name: lower case, letters and digits only."""
     return re.sub(r"[^0-9a-z]", "", name.lower())
@@ -102,6 +126,14 @@ class ControlTable:
             return "; run 'dxl table " + self.model + "' to list the items"
         names = " or ".join(repr(self._by_name[key].name) for key in close)
         return f"; did you mean {names}?"
+
+    def role(self, role: str) -> Optional[Item]:
+        """The item playing ``role`` (see ROLES) in this family's spelling, or None."""
+        for name in ROLES[role]:
+            item = self.find(name)
+            if item is not None:
+                return item
+        return None
 
     def at(self, address: int) -> Optional[Item]:
         """The item that starts at ``address``, or None."""

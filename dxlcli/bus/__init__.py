@@ -1,0 +1,19 @@
+"""The bus client: ports and transactions. Works on raw addresses; never imports registry."""
+
+from dxlcli.bus.client import DEFAULT_RETRIES, BroadcastResult, Bus, PingReply, raise_for_status, wire_time
+from dxlcli.bus.ports import PortInfo, adapter_latency_s, latency_timer_ms, list_ports, open_port, pick_default_port
+
+__all__ = [
+    "DEFAULT_RETRIES",
+    "BroadcastResult",
+    "Bus",
+    "PingReply",
+    "PortInfo",
+    "adapter_latency_s",
+    "latency_timer_ms",
+    "list_ports",
+    "open_port",
+    "pick_default_port",
+    "raise_for_status",
+    "wire_time",
+]

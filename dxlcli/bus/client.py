@@ -1,0 +1,402 @@
+"""Bus: one instruction out, exactly the replies it implies back.
+
+Works over any pyserial port object (real adapter, socket, rfc2217, sim://).
+Before each transaction stale input is cleared; the wait for replies is
+computed from the wire time of request and replies at the current rate, the
+servos' return delay and the adapter's latency (``timeout_s`` overrides).
+Timeouts and corrupt replies are retried a bounded number of times; an error
+status never is. Reads ask the port for exactly the bytes that would complete
+the packet in progress, so nothing spins. Never imports registry.
+"""
+
+from __future__ import annotations
+
+import struct
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
+
+from dxlcli.errors import BadReplyError, DeviceError, NoReplyError, PortError
+from dxlcli.protocol import (
+    BROADCAST_ID,
+    BadFrame,
+    Frame,
+    Instruction,
+    InstructionPacket,
+    StatusPacket,
+    StreamParser,
+    builders,
+    describe_error,
+    encode_instruction,
+    split_fast_reply,
+)
+from dxlcli.protocol.instructions import ERROR_MEANINGS
+
+PING_REPLY_BYTES = 14
+STATUS_OVERHEAD = 11  # header(4) ID LEN(2) INST ERR CRC(2)
+DEFAULT_RETURN_DELAY_S = 0.0005  # X series default: 250 x 2 us
+MARGIN_S = 0.003  # OS scheduling and USB frame slack
+DEFAULT_RETRIES = 2
+
+Traffic = Callable[[str, bytes], None]  # ("tx" | "rx", bytes)
+
+
+def wire_time(n_bytes: int, baud: int) -> float:
+    """Seconds to move ``n_bytes`` at ``baud``: 10 bits a byte (start, 8 data, stop)."""
+    return n_bytes * 10.0 / baud
+
+
+@dataclass(frozen=True)
+class PingReply:
+    servo_id: int
+    model_number: int
+    firmware: int
+    error: int = 0
+
+
+@dataclass
+class BroadcastResult:
+    """Who answered a broadcast ping, and what arrived that was no packet (collisions)."""
+
+    replies: Dict[int, PingReply] = field(default_factory=dict)
+    bad: List[BadFrame] = field(default_factory=list)
+    duplicates: List[int] = field(default_factory=list)  # IDs that answered twice
+
+
+class Bus:
+    """Transactions over one open port."""
+
+    def __init__(
+        self,
+        port: Any,
+        url: Optional[str] = None,
+        *,
+        retries: int = DEFAULT_RETRIES,
+        timeout_s: Optional[float] = None,
+        latency_s: float = 0.0,
+        return_delay_s: float = DEFAULT_RETURN_DELAY_S,
+        on_traffic: Optional[Traffic] = None,
+    ) -> None:
+        self.port = port
+        self.url = url or getattr(port, "portstr", None) or getattr(port, "port", "?")
+        self.retries = retries
+        self.timeout_s = timeout_s
+        self.latency_s = latency_s
+        self.return_delay_s = return_delay_s
+        self.on_traffic = on_traffic
+        self.alerts: Dict[int, int] = {}  # ID -> error byte, for every status with the Alert bit
+        self.status_return_levels: Dict[int, int] = {}  # known levels; 2 when unknown
+        self.transactions = 0
+
+    # ------------------------------------------------------------ port
+    @property
+    def baud(self) -> int:
+        return int(self.port.baudrate)
+
+    def set_baud(self, baud: int) -> None:
+        """Switch the port to ``baud``.
+
+        Raises:
+            PortError: the adapter refuses the rate.
+        """
+        try:
+            self.port.baudrate = baud
+        except (ValueError, OSError) as error:
+            raise PortError(f"{self.url} cannot switch to {baud} bps: {error}") from error
+        except Exception as error:  # serial.SerialException, kept lazy
+            raise PortError(f"{self.url} cannot switch to {baud} bps: {error}") from error
+
+    def close(self) -> None:
+        try:
+            self.port.close()
+        except Exception:  # closing a port that vanished must not hide the real error
+            pass
+
+    # ------------------------------------------------------------ timing
+    def window(self, request_bytes: int, reply_bytes: int, replies: int = 1) -> float:
+        """How long to wait for ``replies`` replies totalling ``reply_bytes``."""
+        if self.timeout_s is not None:
+            return self.timeout_s
+        baud = self.baud
+        return (
+            wire_time(request_bytes + reply_bytes, baud)
+            + replies * self.return_delay_s
+            + self.latency_s
+            + MARGIN_S
+        )
+
+    # ------------------------------------------------------------ raw I/O
+    def _write(self, wire: bytes) -> None:
+        try:
+            self.port.reset_input_buffer()
+            self.port.write(wire)
+        except Exception as error:
+            raise PortError(f"port {self.url} failed while sending: {error}; is the adapter still plugged in?") from error
+        self.transactions += 1
+        if self.on_traffic:
+            self.on_traffic("tx", wire)
+
+    def _read_events(self, parser: StreamParser, deadline: float) -> List[Any]:
+        remaining = deadline - time.monotonic()
+        if remaining <= 0:
+            return parser.close()
+        try:
+            self.port.timeout = remaining
+            want = max(parser.wanted(), self.port.in_waiting)
+            chunk = self.port.read(want)
+        except Exception as error:
+            raise PortError(f"port {self.url} failed while receiving: {error}; is the adapter still plugged in?") from error
+        if chunk and self.on_traffic:
+            self.on_traffic("rx", chunk)
+        return parser.feed(chunk) if chunk else []
+
+    def _collect(self, accept: Callable[[StatusPacket], bool], done: Callable[[], bool], deadline: float) -> List[BadFrame]:
+        """Read until ``done()`` or the deadline; hand each status packet to ``accept``."""
+        parser = StreamParser(max_length=4096)
+        bad: List[BadFrame] = []
+        while not done():
+            if time.monotonic() >= deadline:
+                events = parser.close()
+            else:
+                events = self._read_events(parser, deadline)
+            for event in events:
+                if isinstance(event, BadFrame):
+                    bad.append(event)
+                elif isinstance(event.packet, StatusPacket):  # our own echo is an instruction: skipped
+                    accept(event.packet)
+            if time.monotonic() >= deadline and not parser.buffered:
+                break
+        return bad
+
+    # ------------------------------------------------------------ exchanges
+    def _note_alert(self, status: StatusPacket) -> None:
+        if status.alert:
+            self.alerts[status.servo_id] = status.error
+
+    def _expects_status(self, servo_id: int, is_read: bool) -> bool:
+        level = self.status_return_levels.get(servo_id, 2)
+        return level >= 2 or (level == 1 and is_read)
+
+    def exchange(self, packet: InstructionPacket, reply_lengths: Mapping[int, int], *, retries: Optional[int] = None) -> Dict[int, StatusPacket]:
+        """Send ``packet``; wait for one status from each ID in ``reply_lengths`` (ID -> data length).
+
+        Returns the replies in request order. Missing replies after the retries raise.
+
+        Raises:
+            NoReplyError: an ID never answered; BadReplyError: only corrupt bytes came.
+        """
+        wire = encode_instruction(packet)
+        expected = list(reply_lengths)
+        got: Dict[int, StatusPacket] = {}
+        corrupt: List[BadFrame] = []
+        attempts = (self.retries if retries is None else retries) + 1
+        for _ in range(attempts):
+            missing = [i for i in expected if i not in got]
+            reply_bytes = sum(STATUS_OVERHEAD + reply_lengths[i] for i in missing)
+            deadline = time.monotonic() + self.window(len(wire), reply_bytes, len(missing))
+            self._write(wire)
+
+            def accept(status: StatusPacket) -> None:
+                if status.servo_id in reply_lengths and status.servo_id not in got:
+                    want = reply_lengths[status.servo_id]
+                    if status.error_number == 0 and len(status.params) != want:
+                        return  # a reply of the wrong size is as good as corrupt
+                    self._note_alert(status)
+                    got[status.servo_id] = status
+
+            corrupt += self._collect(accept, lambda: all(i in got for i in expected), deadline)
+            if all(i in got for i in expected):
+                return {i: got[i] for i in expected}
+        missing = [i for i in expected if i not in got]
+        raise self._failure(packet, missing, corrupt, wire)
+
+    def _failure(self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes) -> Exception:
+        ids = ", ".join(str(i) for i in missing)
+        who = f"ID {ids}" if len(missing) == 1 else f"IDs {ids}"
+        window_ms = self.window(len(wire), STATUS_OVERHEAD) * 1000
+        tries = self.retries + 1
+        if corrupt:
+            reasons = sorted({b.reason.split(":")[0] for b in corrupt})
+            return BadReplyError(
+                f"corrupt reply from {who} at {self.baud} bps on {self.url} ({', '.join(reasons)}; {tries} tries); "
+                "check wiring and termination, or two servos sharing an ID (run 'dxl doctor')"
+            )
+        return NoReplyError(
+            f"no status packet from {who} at {self.baud} bps on {self.url} within {window_ms:.0f} ms "
+            f"({tries} tries); check ID, baud rate and power, or run 'dxl scan'"
+        )
+
+    def _single(self, packet: InstructionPacket, data_length: int, is_read: bool) -> Optional[StatusPacket]:
+        """One unicast exchange; None when the instruction gets no status (broadcast, Status Return Level)."""
+        if packet.servo_id == BROADCAST_ID or not self._expects_status(packet.servo_id, is_read):
+            self._write(encode_instruction(packet))
+            return None
+        status = self.exchange(packet, {packet.servo_id: data_length})[packet.servo_id]
+        raise_for_status(status, packet)
+        return status
+
+    # ------------------------------------------------------------ instructions
+    def ping(self, servo_id: int, *, retries: Optional[int] = None) -> PingReply:
+        """Model number and firmware of ``servo_id``.
+
+        Raises:
+            NoReplyError, BadReplyError, DeviceError.
+        """
+        packet = builders.ping(servo_id)
+        status = self.exchange(packet, {servo_id: 3}, retries=retries)[servo_id]
+        raise_for_status(status, packet)
+        model, firmware = struct.unpack("<HB", status.params)
+        return PingReply(servo_id, model, firmware, status.error)
+
+    def probe(self, servo_id: int, *, retries: int = 0) -> Optional[PingReply]:
+        """Ping that answers None for silence (still raises on corrupt replies after retries)."""
+        try:
+            return self.ping(servo_id, retries=retries)
+        except NoReplyError:
+            return None
+
+    def broadcast_ping(self, window_s: float, expect: Optional[int] = None) -> BroadcastResult:
+        """Broadcast ping; collect every reply that arrives within ``window_s`` (or ``expect`` of them)."""
+        wire = encode_instruction(builders.ping(BROADCAST_ID))
+        result = BroadcastResult()
+        deadline = time.monotonic() + wire_time(len(wire), self.baud) + window_s
+        self._write(wire)
+
+        def accept(status: StatusPacket) -> None:
+            if len(status.params) != 3:
+                return
+            if status.servo_id in result.replies:
+                result.duplicates.append(status.servo_id)
+                return
+            self._note_alert(status)
+            model, firmware = struct.unpack("<HB", status.params)
+            result.replies[status.servo_id] = PingReply(status.servo_id, model, firmware, status.error)
+
+        done = (lambda: len(result.replies) >= expect) if expect else (lambda: False)
+        result.bad = self._collect(accept, done, deadline)
+        return result
+
+    def read(self, servo_id: int, address: int, length: int) -> bytes:
+        """``length`` bytes from ``address`` of ``servo_id``.
+
+        Raises:
+            NoReplyError, BadReplyError, DeviceError.
+        """
+        status = self._single(builders.read(servo_id, address, length), length, True)
+        assert status is not None  # reads always answer at levels 1 and 2
+        return status.params
+
+    def write(self, servo_id: int, address: int, data: bytes) -> None:
+        self._single(builders.write(servo_id, address, data), 0, False)
+
+    def reg_write(self, servo_id: int, address: int, data: bytes) -> None:
+        self._single(builders.reg_write(servo_id, address, data), 0, False)
+
+    def action(self, servo_id: int = BROADCAST_ID) -> None:
+        self._single(builders.action(servo_id), 0, False)
+
+    def reboot(self, servo_id: int) -> None:
+        self._single(builders.reboot(servo_id), 0, False)
+
+    def factory_reset(self, servo_id: int, option: int) -> None:
+        self._single(builders.factory_reset(servo_id, option), 0, False)
+
+    def clear_multi_turn(self, servo_id: int) -> None:
+        self._single(builders.clear_multi_turn(servo_id), 0, False)
+
+    def sync_read(self, address: int, length: int, ids: Sequence[int], *, fast: bool = False) -> Dict[int, bytes]:
+        """Each ID's ``length`` bytes at ``address``, in one Sync Read (or Fast Sync Read).
+
+        Raises:
+            NoReplyError, BadReplyError, DeviceError (the first ID that answered an error).
+        """
+        packet = builders.sync_read(address, length, ids, fast=fast)
+        if fast:
+            return self._fast_read(packet, [(i, length) for i in ids])
+        replies = self.exchange(packet, {i: length for i in ids})
+        for status in replies.values():
+            raise_for_status(status, packet)
+        return {i: s.params for i, s in replies.items()}
+
+    def bulk_read(self, entries: Sequence[Tuple[int, int, int]], *, fast: bool = False) -> Dict[int, bytes]:
+        """Each ``(ID, address, length)`` in one Bulk Read (or Fast Bulk Read)."""
+        packet = builders.bulk_read(entries, fast=fast)
+        if fast:
+            return self._fast_read(packet, [(i, n) for i, _, n in entries])
+        replies = self.exchange(packet, {i: n for i, _, n in entries})
+        for status in replies.values():
+            raise_for_status(status, packet)
+        return {i: s.params for i, s in replies.items()}
+
+    def _fast_read(self, packet: InstructionPacket, lengths: List[Tuple[int, int]]) -> Dict[int, bytes]:
+        wire = encode_instruction(packet)
+        total = 8 + 1 + sum(n + 4 for _, n in lengths) + 0  # header..INST + slots
+        corrupt: List[BadFrame] = []
+        best: Dict[int, bytes] = {}
+        for _ in range(self.retries + 1):
+            deadline = time.monotonic() + self.window(len(wire), total, 1)
+            self._write(wire)
+            replies: List[Tuple[bytes, StatusPacket]] = []
+            raw_bad = self._collect_raw(deadline, replies)
+            corrupt += raw_bad
+            for raw, status in replies:
+                if status.servo_id == BROADCAST_ID:
+                    return self._fast_slots(packet, split_fast_reply(raw, [n for _, n in lengths]), lengths)
+            for bad in raw_bad:  # a chain cut short: keep the good slots, retry for the rest
+                if bad.servo_id == BROADCAST_ID and bad.instruction == Instruction.STATUS:
+                    reply = split_fast_reply(bad.raw, [n for _, n in lengths])
+                    for slot in reply.good_slots:
+                        best[slot.servo_id] = slot.data
+        missing = [i for i, _ in lengths if i not in best]
+        raise self._failure(packet, missing, corrupt, wire)
+
+    def _collect_raw(self, deadline: float, out: List[Tuple[bytes, StatusPacket]]) -> List[BadFrame]:
+        parser = StreamParser(max_length=4096)
+        bad: List[BadFrame] = []
+        while not out:
+            events = parser.close() if time.monotonic() >= deadline else self._read_events(parser, deadline)
+            for event in events:
+                if isinstance(event, BadFrame):
+                    bad.append(event)
+                elif isinstance(event.packet, StatusPacket):
+                    out.append((event.raw, event.packet))
+            if time.monotonic() >= deadline and not parser.buffered:
+                break
+        return bad
+
+    def _fast_slots(self, packet: InstructionPacket, reply, lengths: List[Tuple[int, int]]) -> Dict[int, bytes]:
+        order = [i for i, _ in lengths]
+        result: Dict[int, bytes] = {}
+        for slot, servo_id in zip(reply.slots, order):
+            if slot.servo_id != servo_id or not slot.crc_ok:
+                raise BadReplyError(f"fast reply slot for ID {servo_id} is corrupt ({reply.problem}); retry, or use a plain sync read")
+            status = StatusPacket(slot.servo_id, slot.error, slot.data)
+            self._note_alert(status)
+            raise_for_status(status, packet)
+            result[servo_id] = slot.data
+        if len(result) != len(order):
+            raise BadReplyError(f"fast reply carried {len(result)} of {len(order)} slots ({reply.problem})")
+        return result
+
+    def sync_write(self, address: int, length: int, writes: Mapping[int, bytes]) -> None:
+        self._write(encode_instruction(builders.sync_write(address, length, writes)))
+
+    def bulk_write(self, entries: Sequence[Tuple[int, int, bytes]]) -> None:
+        self._write(encode_instruction(builders.bulk_write(entries)))
+
+
+def raise_for_status(status: StatusPacket, packet: InstructionPacket) -> None:
+    """Raise DeviceError when a status carries an error number (the Alert bit alone does not raise).
+
+    Raises:
+        DeviceError: naming the error and what it means.
+    """
+    number = status.error_number
+    if number == 0:
+        return
+    meaning = ERROR_MEANINGS.get(number, "unknown error number")
+    raise DeviceError(
+        f"ID {status.servo_id} answered {packet.title} with {describe_error(status.error)} ({meaning})",
+        status.servo_id,
+        status.error,
+    )

@@ -1,0 +1,407 @@
+"""SimServo: one simulated servo, driven by its model's control table.
+
+It holds the control-table memory and carries out instructions the way the
+firmware does (error numbers from the Protocol 2.0 spec), including the
+rules that lose servos on real benches: EEPROM locked while torque is on, ID
+changes taking effect at once, baud changes after the reply. It knows
+nothing of ports or timing; SimBus (world.py) feeds it packets.
+Imports protocol and registry only.
+"""
+
+from __future__ import annotations
+
+import struct
+from dataclasses import dataclass
+from typing import Callable, Dict, List, Optional, Tuple
+
+from dxlcli.protocol import BROADCAST_ID, InstructionPacket, Instruction
+from dxlcli.protocol.instructions import CLEAR_MULTI_TURN, CLEAR_MULTI_TURN_KEY, FACTORY_RESET_OPTIONS
+from dxlcli.registry import ControlTable, Item, signed_value
+
+RESULT_FAIL = 0x01
+INSTRUCTION_ERROR = 0x02
+CRC_ERROR = 0x03
+DATA_RANGE_ERROR = 0x04
+DATA_LENGTH_ERROR = 0x05
+DATA_LIMIT_ERROR = 0x06
+ACCESS_ERROR = 0x07
+ALERT = 0x80
+
+DEFAULT_FIRMWARE = 48
+DEFAULT_SPEED_RPM = 60.0  # when Profile Velocity is 0 ("infinite"): a plausible top speed
+POSITION_CONTROL_MODES = (3,)  # Goal Position limited by Min/Max Position Limit only here
+
+
+@dataclass
+class Response:
+    """What a servo answers: an error byte and data; ``after`` runs once the reply is sent."""
+
+    error: int = 0
+    params: bytes = b""
+    after: Optional[Callable[[], None]] = None
+
+
+class SimServo:
+    """A servo of ``table``'s model with its own control-table memory."""
+
+    def __init__(
+        self,
+        table: ControlTable,
+        servo_id: int,
+        baud: int,
+        firmware: int = DEFAULT_FIRMWARE,
+        values: Optional[Dict[str, int]] = None,
+        ignore_writes: bool = False,
+    ) -> None:
+        self.table = table
+        self.firmware = firmware
+        self.ignore_writes = ignore_writes  # a faulty servo that acknowledges but keeps nothing
+        self.memory = bytearray(table.end)
+        self.pending: Optional[Tuple[int, bytes]] = None  # Reg Write, held until Action
+        self._moved_at: Optional[float] = None
+        self._position: float = 0.0
+        self._load_initial(keep=())
+        self.set_role("id", servo_id)
+        self.set_role("baud", table.baud_code(baud))
+        for name, value in (values or {}).items():
+            self.set(table.item(name), value)
+        self._position = float(self.get_role("present_position") or 0)
+
+    # ------------------------------------------------------------ memory
+    def _load_initial(self, keep: Tuple[str, ...]) -> None:
+        kept = {role: self.get_role(role) for role in keep}
+        for item in self.table.items:
+            value = item.initial if item.initial is not None else 0
+            self._store(item, value)
+        self._store_role("model_number", self.table.number)
+        self._store_role("firmware", self.firmware)
+        self._store_role("temperature", 32)
+        voltage = self.table.role("voltage")
+        if voltage is not None and voltage.scale:
+            self._store(voltage, int(round(12.0 / voltage.scale)))
+        self._store_role("present_position", self._mid_position())
+        self._store_role("goal_position", self._mid_position())
+        for role, value in kept.items():
+            if value is not None:
+                self.set_role(role, value)
+
+    def _mid_position(self) -> int:
+        """Half a turn: where a servo fresh out of the box happens to sit."""
+        position = self.table.role("goal_position")
+        if position is not None and position.unit == "deg" and position.scale:
+            return int(round(180.0 / position.scale))
+        return 0
+
+    def _store(self, item: Item, value: int) -> None:
+        low = -(1 << (item.size * 8 - 1))
+        high = (1 << (item.size * 8)) - 1
+        value = max(low, min(high, int(value)))
+        self.memory[item.address : item.end] = value.to_bytes(item.size, "little", signed=value < 0)
+
+    def _store_role(self, role: str, value: int) -> None:
+        item = self.table.role(role)
+        if item is not None:
+            self._store(item, value)
+
+    def get(self, item: Item) -> int:
+        raw = int.from_bytes(self.memory[item.address : item.end], "little")
+        return signed_value(item, raw)
+
+    def set(self, item: Item, value: int) -> None:
+        self._store(item, value)
+        if item is self.table.role("present_position"):
+            self._position = float(value)
+
+    def get_role(self, role: str) -> Optional[int]:
+        item = self.table.role(role)
+        return None if item is None else self.get(item)
+
+    def set_role(self, role: str, value: int) -> None:
+        item = self.table.role(role)
+        if item is not None:
+            self.set(item, value)
+
+    @property
+    def servo_id(self) -> int:
+        return self.get_role("id") or 0
+
+    @property
+    def baud(self) -> int:
+        """The rate the servo listens at, in bps."""
+        return self.table.baud_rates.get(self.get_role("baud") or 0, 0)
+
+    @property
+    def torque_on(self) -> bool:
+        return bool(self.get_role("torque"))
+
+    @property
+    def status_return_level(self) -> int:
+        level = self.get_role("status_return_level")
+        return 2 if level is None else level
+
+    @property
+    def return_delay_s(self) -> float:
+        item = self.table.role("return_delay")
+        if item is None:
+            return 0.0
+        return self.get(item) * (item.scale or 2) * 1e-6
+
+    @property
+    def alert(self) -> bool:
+        return bool(self.get_role("hardware_error"))
+
+    def eeprom_values(self) -> Dict[str, int]:
+        """EEPROM items that differ from their initial value (what a bus file saves)."""
+        changed = {}
+        for item in self.table.items:
+            if item.eeprom and item.writable and item.initial is not None and self.get(item) != item.initial:
+                changed[item.name] = self.get(item)
+        return changed
+
+    # ------------------------------------------------------------ motion
+    def update(self, now: float) -> None:
+        """Move Present Position toward Goal Position since the last update."""
+        goal_item = self.table.role("goal_position")
+        present = self.table.role("present_position")
+        if goal_item is None or present is None:
+            return
+        last, self._moved_at = self._moved_at, now
+        if last is None or not self.torque_on:
+            self._set_moving(False, 0)
+            return
+        goal = self.get(goal_item)
+        distance = goal - self._position
+        if distance == 0:
+            self._set_moving(False, 0)
+            return
+        step = self._units_per_second() * max(0.0, now - last)
+        if abs(distance) <= step:
+            self._position = float(goal)
+        else:
+            self._position += step if distance > 0 else -step
+        self._store(present, int(round(self._position)))
+        threshold = self.get_role("moving_threshold") or 10
+        self._set_moving(abs(goal - self._position) > threshold, 1 if distance > 0 else -1)
+
+    def _units_per_second(self) -> float:
+        position = self.table.role("goal_position")
+        velocity = self.table.role("profile_velocity")
+        rpm = DEFAULT_SPEED_RPM
+        if velocity is not None and velocity.scale and self.get(velocity) > 0:
+            rpm = self.get(velocity) * velocity.scale
+        degrees_per_unit = position.scale if position is not None and position.unit == "deg" and position.scale else 0.088
+        return rpm * 360.0 / 60.0 / degrees_per_unit
+
+    def _set_moving(self, moving: bool, direction: int) -> None:
+        self._store_role("moving", 1 if moving else 0)
+        velocity = self.table.role("present_velocity")
+        if velocity is not None:
+            speed = 0
+            if moving and velocity.scale:
+                speed = int(round(self._units_per_second() * 0.088 * 60 / 360 / velocity.scale)) * direction
+            self._store(velocity, speed)
+
+    @property
+    def moving(self) -> bool:
+        return bool(self.get_role("moving"))
+
+    # ------------------------------------------------------------ checks
+    def check_read(self, address: int, length: int) -> int:
+        """0, or the error number a read of ``address..+length`` gets."""
+        if length < 1 or address + length > len(self.memory):
+            return ACCESS_ERROR
+        first = self._item_containing(address)
+        if first is None:
+            return ACCESS_ERROR
+        for item in self.table.items:
+            if item.address < address + length and item.end > address and not item.readable:
+                return ACCESS_ERROR
+        return 0
+
+    def _item_containing(self, address: int) -> Optional[Item]:
+        for item in self.table.items:
+            if item.address <= address < item.end:
+                return item
+        return None
+
+    def _items_written(self, address: int, data: bytes) -> Tuple[int, List[Item]]:
+        """The items a write covers, or the error number it gets."""
+        items: List[Item] = []
+        at, end = address, address + len(data)
+        while at < end:
+            item = self.table.at(at)
+            if item is None:
+                return (DATA_LENGTH_ERROR if self._item_containing(at) else ACCESS_ERROR), []
+            if item.end > end:
+                return DATA_LENGTH_ERROR, []
+            items.append(item)
+            at = item.end
+        return 0, items
+
+    def check_write(self, address: int, data: bytes) -> int:
+        """0, or the error number writing ``data`` at ``address`` gets (nothing is changed)."""
+        error, items = self._items_written(address, data)
+        if error:
+            return error
+        for item in items:
+            if not item.writable:
+                return ACCESS_ERROR
+            if item.eeprom and self.torque_on:
+                return ACCESS_ERROR
+        for item in items:
+            value = int.from_bytes(data[item.address - address : item.end - address], "little", signed=item.signed)
+            if (item.min is not None and value < item.min) or (item.max is not None and value > item.max):
+                return DATA_RANGE_ERROR
+            if not self._within_limit(item, value, items, address, data):
+                return DATA_LIMIT_ERROR
+        return 0
+
+    def _within_limit(self, item: Item, value: int, items: List[Item], address: int, data: bytes) -> bool:
+        if not item.limited_by:
+            return True
+        limit = self.table.find(item.limited_by)
+        if limit is None:
+            return True
+        if item is self.table.role("goal_position"):
+            mode = self.get_role("operating_mode")
+            if mode is not None and mode not in POSITION_CONTROL_MODES:
+                return True
+            low_item = self.table.find(item.limited_by.replace("Max", "Min", 1))
+            low = self.get(low_item) if low_item is not None else None
+            high = self.get(limit)
+            return (low is None or value >= low) and value <= high
+        bound = self.get(limit)
+        return -bound <= value <= bound if item.signed else value <= bound
+
+    # ------------------------------------------------------------ instructions
+    def apply_write(self, address: int, data: bytes) -> Optional[Callable[[], None]]:
+        """Store checked data; return what must wait until after the reply (a baud change)."""
+        if self.ignore_writes:
+            return None
+        baud_item = self.table.role("baud")
+        old_baud = self.get(baud_item) if baud_item is not None else None
+        self.memory[address : address + len(data)] = data
+        after = None
+        if baud_item is not None and address <= baud_item.address < address + len(data):
+            new_baud = self.get(baud_item)
+            self._store(baud_item, old_baud)  # the reply still goes out at the old rate
+
+            def after() -> None:
+                self._store(baud_item, new_baud)
+
+        torque = self.table.role("torque")
+        if torque is not None and address <= torque.address < address + len(data):
+            if self.get(torque):  # firmware holds where it is: Goal Position = Present Position
+                self._store_role("goal_position", int(round(self._position)))
+            else:
+                self._store_role("moving", 0)
+        present = self.table.role("present_position")
+        if present is not None:
+            self._position = float(self.get(present))
+        return after
+
+    def handle(self, packet: InstructionPacket, now: float) -> Optional[Response]:
+        """Carry out ``packet`` (already known to concern this servo); the response, or None."""
+        self.update(now)
+        code, params = packet.instruction, packet.params
+        if code == Instruction.PING:
+            return Response(0, struct.pack("<HB", self.table.number, self.firmware))
+        if code == Instruction.READ:
+            if len(params) != 4:
+                return Response(INSTRUCTION_ERROR)
+            address, length = struct.unpack("<HH", params)
+            return self.read(address, length)
+        if code in (Instruction.WRITE, Instruction.REG_WRITE):
+            if len(params) < 3:
+                return Response(DATA_LENGTH_ERROR if len(params) == 2 else INSTRUCTION_ERROR)
+            address, data = params[0] | (params[1] << 8), params[2:]
+            error = self.check_write(address, data)
+            if error:
+                return Response(error)
+            if code == Instruction.REG_WRITE:
+                self.pending = (address, data)
+                self._store_role("registered", 1)
+                return Response()
+            return Response(after=self.apply_write(address, data))
+        if code == Instruction.ACTION:
+            return self.action()
+        if code == Instruction.FACTORY_RESET:
+            if len(params) != 1 or params[0] not in FACTORY_RESET_OPTIONS:
+                return Response(DATA_RANGE_ERROR)
+            return Response(after=lambda: self.factory_reset(params[0]))
+        if code == Instruction.REBOOT:
+            return Response(after=self.reboot)
+        if code == Instruction.CLEAR:
+            return self.clear(params)
+        return Response(INSTRUCTION_ERROR)
+
+    def read(self, address: int, length: int) -> Response:
+        error = self.check_read(address, length)
+        if error:
+            return Response(error)
+        return Response(0, bytes(self.memory[address : address + length]))
+
+    def action(self) -> Response:
+        if self.pending is None:
+            return Response(INSTRUCTION_ERROR)
+        address, data = self.pending
+        self.pending = None
+        self._store_role("registered", 0)
+        error = self.check_write(address, data)  # state may have changed since Reg Write
+        if error:
+            return Response(error)
+        return Response(after=self.apply_write(address, data))
+
+    def factory_reset(self, option: int) -> None:
+        keep = {0xFF: (), 0x01: ("id",), 0x02: ("id", "baud")}[option]
+        self._load_initial(keep=keep)
+        self.pending = None
+        self._position = float(self.get_role("present_position") or 0)
+
+    def reboot(self) -> None:
+        """RAM back to initial values (torque off); EEPROM kept."""
+        position = self._position
+        for item in self.table.items:
+            if not item.eeprom:
+                self._store(item, item.initial if item.initial is not None else 0)
+        self._store_role("temperature", 32)
+        voltage = self.table.role("voltage")
+        if voltage is not None and voltage.scale:
+            self._store(voltage, int(round(12.0 / voltage.scale)))
+        self._position = position
+        self._store_role("present_position", int(round(position)))
+        self.pending = None
+        self._moved_at = None
+
+    def clear(self, params: bytes) -> Response:
+        if len(params) != 5 or params[0] != CLEAR_MULTI_TURN or params[1:] != CLEAR_MULTI_TURN_KEY:
+            return Response(INSTRUCTION_ERROR)
+        if self.moving:
+            return Response(RESULT_FAIL)
+        present = self.table.role("present_position")
+        if present is not None:
+            position = self.table.role("goal_position")
+            per_turn = int(round(360.0 / position.scale)) if position is not None and position.unit == "deg" and position.scale else 4096
+            self._position = float(int(self._position) % per_turn)
+            self._store(present, int(self._position))
+            if position is not None:
+                self._store(position, int(self._position))
+        return Response()
+
+    def error_byte(self, error: int) -> int:
+        return error | (ALERT if self.alert else 0)
+
+    def answers(self, code: int, broadcast: bool) -> bool:
+        """Whether Status Return Level lets a reply to ``code`` out."""
+        if code == Instruction.PING:
+            return True
+        if broadcast and code not in (Instruction.PING,):
+            return False
+        level = self.status_return_level
+        if level >= 2:
+            return True
+        return level == 1 and code == Instruction.READ
+
+
+def is_broadcast(packet: InstructionPacket) -> bool:
+    return packet.servo_id == BROADCAST_ID

@@ -1,0 +1,395 @@
+"""SimBus: the simulated servos behind one target, shared by every port opened on it.
+
+Buses live in this module, keyed by target (like python-can's virtual
+``channels``), so a port reopened at another baud rate finds the same servos.
+A bus file (YAML) gives the servos; EEPROM changes are written back to it.
+``transact`` takes the bytes a host wrote and returns the bytes the servos
+send back, each with its start time relative to the end of the request.
+Imports protocol, registry and errors; never serial.
+"""
+
+from __future__ import annotations
+
+import os
+import random
+import struct
+import tempfile
+import threading
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Dict, List, Optional, Sequence, Set, Tuple
+
+from dxlcli.errors import InputError
+from dxlcli.protocol import (
+    BROADCAST_ID,
+    BadFrame,
+    Frame,
+    Instruction,
+    InstructionPacket,
+    StatusPacket,
+    StreamParser,
+    encode_status,
+)
+from dxlcli.protocol.fast import encode_fast_reply
+from dxlcli.protocol.parser import BAD_CRC
+from dxlcli.registry import get_registry
+from dxlcli.sim.servo import CRC_ERROR, Response, SimServo
+
+MAX_BUS_FILE_BYTES = 1 << 20
+STAGGER_MODELS = ("back-to-back", "slot", "3ms")
+FAST_READS = (Instruction.FAST_SYNC_READ, Instruction.FAST_BULK_READ)
+
+# The bench behind a bare sim://: two models, one servo at another rate.
+DEFAULT_BENCH: List[Dict[str, Any]] = [
+    {"id": 1, "model": "XM430-W350", "baud": 57600},
+    {"id": 2, "model": "XL430-W250", "baud": 57600},
+    {"id": 3, "model": "XM430-W350", "baud": 1000000},
+]
+
+
+@dataclass
+class Faults:
+    """Wire faults, drawn from ``rng`` so a seed repeats them."""
+
+    drop: float = 0.0  # a reply is lost
+    corrupt: float = 0.0  # one byte of a reply is flipped
+    noise: float = 0.0  # garbage bytes before a reply
+    silent: Set[int] = field(default_factory=set)  # IDs that never answer
+    rng: random.Random = field(default_factory=random.Random)
+
+    def apply(self, reply: bytes) -> bytes:
+        if self.drop and self.rng.random() < self.drop:
+            return b""
+        if self.corrupt and self.rng.random() < self.corrupt:
+            data = bytearray(reply)
+            data[self.rng.randrange(len(data))] ^= self.rng.randrange(1, 256)
+            reply = bytes(data)
+        if self.noise and self.rng.random() < self.noise:
+            reply = bytes(self.rng.randrange(256) for _ in range(self.rng.randrange(1, 9))) + reply
+        return reply
+
+
+def wire_time(n_bytes: int, baud: int) -> float:
+    """Seconds for ``n_bytes`` on the wire: 10 bits a byte (start, 8 data, stop)."""
+    return n_bytes * 10.0 / baud
+
+
+def collide(replies: Sequence[bytes]) -> bytes:
+    """What two transmitters talking at once leave on the line: bytes that form no packet.
+
+    The later transmitter is a byte late (clocks and return delays never match
+    exactly); overlapping bytes AND together, as on an open-drain line. The
+    header then reads FF FD ..., which no receiver accepts.
+    """
+    out = bytearray(replies[0])
+    for reply in replies[1:]:
+        late = b"\xff" + reply
+        if len(late) > len(out):
+            out += b"\xff" * (len(late) - len(out))
+        for i, byte in enumerate(late):
+            out[i] &= byte
+    return bytes(out)
+
+
+class SimBus:
+    """The servos on one simulated bus."""
+
+    def __init__(self, servos: List[SimServo], path: Optional[Path] = None, ram_values: Optional[List[Dict[str, int]]] = None) -> None:
+        self.servos = servos
+        self.path = path
+        self.ram_values = ram_values or [{} for _ in servos]
+        self.clock: Callable[[], float] = time.monotonic
+        self.lock = threading.Lock()
+        self._parser = StreamParser(max_length=4096)
+
+    # ------------------------------------------------------------ wire
+    def transact(self, data: bytes, baud: int, faults: Optional[Faults] = None, stagger: str = "back-to-back") -> List[Tuple[float, bytes]]:
+        """Feed host bytes; return ``[(start_s, reply_bytes)]``, start relative to the request's end."""
+        faults = faults or Faults()
+        out: List[Tuple[float, bytes]] = []
+        with self.lock:
+            before = self._eeprom_snapshot()
+            for event in self._parser.feed(data):
+                out += self._dispatch(event, baud, faults, stagger)
+            if self.path is not None and self._eeprom_snapshot() != before:
+                self.save()
+        return out
+
+    def reset_parser(self) -> None:
+        """A port was (re)opened: bytes half-received before are gone."""
+        self._parser = StreamParser(max_length=4096)
+
+    def listening(self, baud: int, faults: Faults) -> List[SimServo]:
+        """Servos that can hear the host at ``baud`` (the others see only garbage)."""
+        return [s for s in self.servos if s.baud == baud]
+
+    def _dispatch(self, event, baud: int, faults: Faults, stagger: str) -> List[Tuple[float, bytes]]:
+        now = self.clock()
+        hearing = self.listening(baud, faults)
+        if isinstance(event, BadFrame):
+            if event.kind != BAD_CRC or event.servo_id == BROADCAST_ID:
+                return []
+            targets = [s for s in hearing if s.servo_id == event.servo_id]
+            replies = [(s, Response(CRC_ERROR)) for s in targets if s.answers(event.instruction or 0, False)]
+            return self._send(replies, baud, faults, 0.0)
+        packet = event.packet
+        if isinstance(packet, StatusPacket):
+            return []  # another device's reply: servos ignore it
+        code = packet.instruction
+        if code in (Instruction.SYNC_READ, Instruction.BULK_READ) + FAST_READS:
+            return self._group_read(packet, hearing, baud, faults, now)
+        if code in (Instruction.SYNC_WRITE, Instruction.BULK_WRITE):
+            self._group_write(packet, hearing, now)
+            return []
+        broadcast = packet.servo_id == BROADCAST_ID
+        if broadcast and code == Instruction.FACTORY_RESET and packet.params == b"\xff":
+            return []  # firmware 42+ ignores a broadcast reset-all
+        targets = sorted(
+            (s for s in hearing if broadcast or s.servo_id == packet.servo_id), key=lambda s: s.servo_id
+        )
+        replies = []
+        for servo in targets:
+            response = servo.handle(packet, now)
+            if response is not None:
+                replies.append((servo, response))
+        if broadcast and code == Instruction.PING:
+            return self._broadcast_ping(replies, baud, faults, stagger)
+        if broadcast:
+            for _, response in replies:
+                if response.after:
+                    response.after()
+            return []
+        answering = [(s, r) for s, r in replies if s.answers(code, False)]
+        out = self._send(answering, baud, faults, 0.0)
+        for _, response in replies:
+            if response.after:
+                response.after()
+        return out
+
+    def _reply_bytes(self, servo: SimServo, response: Response) -> bytes:
+        return encode_status(StatusPacket(servo.servo_id, servo.error_byte(response.error), response.params))
+
+    def _send(self, replies, baud: int, faults: Faults, start: float) -> List[Tuple[float, bytes]]:
+        """One reply slot: several servos answering at once collide."""
+        speaking = [(s, r) for s, r in replies if s.servo_id not in faults.silent]
+        if not speaking:
+            return []
+        delay = max(s.return_delay_s for s, _ in speaking)
+        raw = [self._reply_bytes(s, r) for s, r in speaking]
+        wire = raw[0] if len(raw) == 1 else collide(raw)
+        wire = faults.apply(wire)
+        return [(start + delay, wire)] if wire else []
+
+    def _broadcast_ping(self, replies, baud: int, faults: Faults, stagger: str) -> List[Tuple[float, bytes]]:
+        by_id: Dict[int, list] = {}
+        for servo, response in replies:
+            by_id.setdefault(servo.servo_id, []).append((servo, response))
+        out: List[Tuple[float, bytes]] = []
+        reply_time = wire_time(14, baud)
+        cursor = 0.0
+        for servo_id in sorted(by_id):
+            group = by_id[servo_id]
+            delay = max(s.return_delay_s for s, _ in group)
+            if stagger == "slot":
+                start = servo_id * (reply_time + delay)
+            elif stagger == "3ms":
+                start = servo_id * 0.003
+            else:  # back-to-back: right after the previous reply, after its own return delay
+                start = cursor
+            sent = self._send(group, baud, faults, start - delay if stagger != "back-to-back" else start)
+            if sent:
+                cursor = sent[-1][0] + wire_time(len(sent[-1][1]), baud)
+            else:
+                cursor = max(cursor, start + delay + reply_time)
+            out += sent
+        return out
+
+    def _group_entries(self, packet: InstructionPacket) -> List[Tuple[int, int, int]]:
+        params = packet.params
+        if packet.instruction in (Instruction.SYNC_READ, Instruction.FAST_SYNC_READ):
+            if len(params) < 5:
+                return []
+            address, length = struct.unpack("<HH", params[:4])
+            return [(i, address, length) for i in params[4:]]
+        if len(params) % 5:
+            return []
+        return [struct.unpack("<BHH", params[i : i + 5]) for i in range(0, len(params), 5)]
+
+    def _group_read(self, packet, hearing: List[SimServo], baud: int, faults: Faults, now: float) -> List[Tuple[float, bytes]]:
+        entries = self._group_entries(packet)
+        fast = packet.instruction in FAST_READS
+        out: List[Tuple[float, bytes]] = []
+        cursor = 0.0
+        slots = []
+        complete = True
+        for servo_id, address, length in entries:
+            group = [s for s in hearing if s.servo_id == servo_id and s.status_return_level >= 1]
+            responses = []
+            for servo in group:
+                servo.update(now)
+                responses.append((servo, servo.read(address, length)))
+            if fast:
+                speaking = [(s, r) for s, r in responses if s.servo_id not in faults.silent]
+                if len(speaking) != 1 or not complete:
+                    complete = False  # absent or colliding: the chain stops here
+                    continue
+                servo, response = speaking[0]
+                data = response.params if not response.error else bytes(length)
+                slots.append((servo_id, servo.error_byte(response.error), data))
+                continue
+            sent = self._send(responses, baud, faults, cursor)
+            if sent:
+                out += sent
+                cursor = sent[-1][0] + wire_time(len(sent[-1][1]), baud)
+        if fast and slots:
+            # the first servo announces the whole chain's length; a missing servo cuts it short
+            declared = 1 + sum(length + 4 for _, _, length in entries)
+            full = encode_fast_reply(slots, None if complete else declared)
+            delay = max(s.return_delay_s for s in hearing if s.servo_id == slots[0][0])
+            wire = faults.apply(full)
+            return [(delay, wire)] if wire else []
+        return out
+
+    def _group_write(self, packet: InstructionPacket, hearing: List[SimServo], now: float) -> None:
+        params = packet.params
+        blocks: List[Tuple[int, int, bytes]] = []
+        if packet.instruction == Instruction.SYNC_WRITE:
+            if len(params) < 4:
+                return
+            address, length = struct.unpack("<HH", params[:4])
+            step = 1 + length
+            rest = params[4:]
+            blocks = [(rest[i], address, rest[i + 1 : i + step]) for i in range(0, len(rest) - step + 1, step)]
+        else:
+            i = 0
+            while i + 5 <= len(params):
+                servo_id, address, length = struct.unpack("<BHH", params[i : i + 5])
+                blocks.append((servo_id, address, params[i + 5 : i + 5 + length]))
+                i += 5 + length
+        for servo_id, address, data in blocks:
+            for servo in hearing:
+                if servo.servo_id == servo_id:
+                    servo.update(now)
+                    if not servo.check_write(address, data):
+                        after = servo.apply_write(address, data)
+                        if after:
+                            after()
+
+    # ------------------------------------------------------------ persistence
+    def _eeprom_snapshot(self) -> list:
+        return [(s.servo_id, s.baud, tuple(sorted(s.eeprom_values().items()))) for s in self.servos]
+
+    def to_document(self) -> Dict[str, Any]:
+        servos = []
+        for servo, ram in zip(self.servos, self.ram_values):
+            entry: Dict[str, Any] = {"id": servo.servo_id, "model": servo.table.model, "baud": servo.baud}
+            if servo.firmware != 48:
+                entry["firmware"] = servo.firmware
+            values = dict(ram)
+            values.update({k: v for k, v in servo.eeprom_values().items() if servo.table.role("id").name != k and servo.table.role("baud").name != k})
+            if values:
+                entry["values"] = values
+            if servo.ignore_writes:
+                entry["ignore_writes"] = True
+            servos.append(entry)
+        return {"servos": servos}
+
+    def save(self) -> None:
+        """Write the bus file atomically (a crash never leaves half a file)."""
+        import yaml
+
+        assert self.path is not None
+        text = "# dxlcli simulated bus: servos and their EEPROM (RAM values are power-up values)\n"
+        text += yaml.safe_dump(self.to_document(), sort_keys=False)
+        fd, tmp = tempfile.mkstemp(prefix=".bus-", dir=str(self.path.parent))
+        with os.fdopen(fd, "w", encoding="utf-8") as handle:
+            handle.write(text)
+        os.replace(tmp, self.path)
+
+
+# ---------------------------------------------------------------- building buses
+def build_servos(entries: List[Dict[str, Any]], where: str) -> Tuple[List[SimServo], List[Dict[str, int]]]:
+    """Servos from bus-file entries; errors name the file and entry.
+
+    Raises:
+        InputError: unknown model or item, bad ID or baud, bad value.
+    """
+    registry = get_registry()
+    servos, ram = [], []
+    for index, entry in enumerate(entries):
+        at = f"{where}: servos[{index}]"
+        if not isinstance(entry, dict) or "id" not in entry or "model" not in entry:
+            raise InputError(f"{at}: each servo needs 'id' and 'model'")
+        unknown = set(entry) - {"id", "model", "baud", "firmware", "values", "ignore_writes"}
+        if unknown:
+            raise InputError(f"{at}: unknown key(s) {sorted(unknown)}; use id, model, baud, firmware, values, ignore_writes")
+        try:
+            table = registry.model(str(entry["model"]))
+        except InputError as error:
+            raise InputError(f"{at}: {error}") from None
+        servo_id = entry["id"]
+        if not isinstance(servo_id, int) or not 0 <= servo_id <= 252:
+            raise InputError(f"{at}: id {servo_id!r} must be 0..252")
+        baud = entry.get("baud", 57600)
+        values = entry.get("values") or {}
+        if not isinstance(values, dict):
+            raise InputError(f"{at}: values must be a mapping of item name to number")
+        try:
+            servo = SimServo(table, servo_id, int(baud), int(entry.get("firmware", 48)), values, bool(entry.get("ignore_writes", False)))
+        except (InputError, ValueError, TypeError) as error:
+            raise InputError(f"{at}: {error}") from None
+        servos.append(servo)
+        ram.append({k: v for k, v in values.items() if not table.item(k).eeprom})
+    return servos, ram
+
+
+def load_bus_file(path: Path) -> SimBus:
+    """A SimBus from a bus file.
+
+    Raises:
+        InputError: missing, too large, not YAML, or bad entries; the message names the file.
+    """
+    import yaml
+
+    try:
+        size = path.stat().st_size
+        if size > MAX_BUS_FILE_BYTES:
+            raise InputError(f"bus file {path}: {size} bytes is more than the {MAX_BUS_FILE_BYTES} allowed")
+        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    except FileNotFoundError:
+        raise InputError(f"bus file {path} does not exist; create one with 'dxl sim init {path}'") from None
+    except OSError as error:
+        raise InputError(f"bus file {path}: {error.strerror}") from None
+    except yaml.YAMLError as error:
+        raise InputError(f"bus file {path}: not valid YAML: {str(error).splitlines()[0]}") from None
+    if not isinstance(doc, dict) or not isinstance(doc.get("servos"), list):
+        raise InputError(f"bus file {path}: expected a mapping with a 'servos' list")
+    servos, ram = build_servos(doc["servos"], f"bus file {path}")
+    return SimBus(servos, path, ram)
+
+
+def default_bus() -> SimBus:
+    servos, ram = build_servos(DEFAULT_BENCH, "built-in bench")
+    return SimBus(servos, None, ram)
+
+
+_BUSES: Dict[str, SimBus] = {}
+_BUSES_LOCK = threading.Lock()
+
+
+def get_bus(target: str) -> SimBus:
+    """The bus for a sim:// target ('' is the built-in bench), created on first use."""
+    key = str(Path(target).resolve()) if target else ""
+    with _BUSES_LOCK:
+        bus = _BUSES.get(key)
+        if bus is None:
+            bus = load_bus_file(Path(key)) if key else default_bus()
+            _BUSES[key] = bus
+        return bus
+
+
+def forget_buses() -> None:
+    """Drop every in-process bus (tests; a bus file is read again on next use)."""
+    with _BUSES_LOCK:
+        _BUSES.clear()
