@@ -19,6 +19,9 @@ from dxlcli.errors import EXIT_CODES, EXIT_INTERNAL, DxlError
 # command name -> "module:attribute"; the order is the order of --help
 COMMANDS: Dict[str, str] = {
     "frame": "dxlcli.cli.cmd_frame:frame",
+    "models": "dxlcli.cli.cmd_models:models",
+    "table": "dxlcli.cli.cmd_table:table",
+    "sim": "dxlcli.cli.cmd_sim:sim",
 }
 
 
@@ -83,6 +86,9 @@ class RootGroup(LazyGroup):
 
 COMMAND_SUMMARIES: Dict[str, str] = {
     "frame": "Build packets as hex, or decode hex/binary captures.",
+    "models": "List every known model with its number and family.",
+    "table": "Show a model's control table.",
+    "sim": "Simulated bus: write a bus file, or serve one on a pseudo-terminal.",
 }
 
 
