@@ -9,8 +9,9 @@ from __future__ import annotations
 
 import functools
 import os
+import re
 from pathlib import Path
-from typing import Any, Callable, Dict, Iterable, List, Optional
+from typing import Any, Callable, Dict, Iterable, List, Optional, Tuple
 
 from dxlcli.errors import InputError
 from dxlcli.registry.table import EEPROM, RAM, ControlTable, Item, normalise
@@ -97,6 +98,10 @@ def _build_model(model: Dict[str, Any], items: List[Dict[str, Any]], doc: Dict[s
                 if field not in OVERRIDABLE:
                     raise check.fail(f"{where} ({name}).overrides.{key}", f"cannot override '{field}'")
                 fields[field] = value
+        # the base items were checked in _expand_items; an override must not slip past those sets
+        for field, allowed in (("access", ("R", "RW", "W")), ("unit", UNITS)):
+            if fields.get(field) not in allowed:
+                raise check.fail(f"{where} ({name}).overrides.{raw['name']}.{field}", f"{fields[field]!r} is not allowed")
         fields["description"] = fields.get("description") or ""
         built.append(Item(**fields))
     table = ControlTable(
@@ -126,6 +131,24 @@ def _check_layout(table: ControlTable, check: _Checker, where: str) -> None:
         previous = item
 
 
+def _yaml_problem(error: Exception, text: str) -> Tuple[str, str]:
+    """(where, what) for a YAML syntax error: the line and key it started at, and the problem.
+
+    str(error) opens with the context ("while parsing a flow sequence") and puts
+    the line numbers on later lines, so its first line alone names no place.
+    """
+    mark = getattr(error, "context_mark", None) or getattr(error, "problem_mark", None)
+    problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+    if mark is None:
+        return "YAML", problem
+    lines = text.splitlines()
+    line = lines[mark.line] if mark.line < len(lines) else ""
+    key = re.match(r"\s*(?:-\s+)?([^\s:#'\"][^:#]*?)\s*:(?:\s|$)", line)
+    where = f"YAML line {mark.line + 1}" + (f" ({key.group(1)!r})" if key else "")
+    context = getattr(error, "context", None)
+    return where, f"{problem} ({context})" if context else problem
+
+
 class ModelEntry:
     """A model found in a data file; its ControlTable is built (and checked) on first use."""
 
@@ -149,11 +172,15 @@ def load_file(path: Path) -> List[ModelEntry]:
     """
     check = _Checker(path)
     try:
-        doc = _safe_load(path.read_text(encoding="utf-8"))
+        text = path.read_text(encoding="utf-8")
     except OSError as error:
         raise check.fail("file", error.strerror or str(error)) from None
+    except UnicodeDecodeError as error:
+        raise check.fail("file", f"not UTF-8 text ({error.reason} at byte {error.start})") from None
+    try:
+        doc = _safe_load(text)
     except Exception as error:  # yaml.YAMLError, kept lazy
-        raise check.fail("YAML", str(error).splitlines()[0]) from None
+        raise check.fail(*_yaml_problem(error, text)) from None
     if not isinstance(doc, dict):
         raise check.fail("top level", "expected a mapping")
     family = check.require(doc, "family", str, "top level")
@@ -178,7 +205,7 @@ def load_file(path: Path) -> List[ModelEntry]:
 
 
 def model_files(extra_dirs: Iterable[str] = ()) -> List[Path]:
-    """The packaged data files, then any in DXL_MODELS_PATH folders (later ones win)."""
+    """The packaged data files, then any in DXL_MODELS_PATH folders (load_all refuses duplicates)."""
     dirs = [MODELS_DIR] + [Path(d) for d in extra_dirs if d]
     files: List[Path] = []
     for folder in dirs:

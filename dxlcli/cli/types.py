@@ -1,0 +1,88 @@
+"""Click parameter types shared by the commands, each with its TAB completion.
+
+Imports only click at module level: the registry (and yaml with it) is imported
+inside the functions that need it, so `dxl --help` and completion of other
+words stay light. Never imports rich, serial, ops or errors.
+"""
+
+from __future__ import annotations
+
+from typing import Any, List, Optional
+
+import click
+from click.shell_completion import CompletionItem
+
+
+def _matches(incomplete: str, names: List[str]) -> List[str]:
+    """Names that start with ``incomplete`` in the registry's spelling rules.
+
+    ``xm430w`` and ``XM430-W`` both complete to ``XM430-W350``: the comparison
+    goes through the same normaliser the lookups use.
+    """
+    from dxlcli.registry import normalise
+
+    key = normalise(incomplete)
+    return [name for name in names if normalise(name).startswith(key)]
+
+
+def complete_model(ctx: Optional[click.Context], param: Optional[click.Parameter], incomplete: str) -> List[CompletionItem]:
+    """Completions for a model name: every known model whose name starts like ``incomplete``.
+
+    Usable as ``shell_complete=`` on any argument or option; a broken data file
+    yields no completions rather than a traceback in the user's shell.
+    """
+    from dxlcli.registry import get_registry
+
+    try:
+        registry = get_registry()
+    except ValueError:  # InputError from a bad data file: complete nothing, `dxl models` will say why
+        return []
+    by_name = {entry.name: entry for entry in registry.entries}
+    return [
+        CompletionItem(name, help=f"{by_name[name].family}, model number {by_name[name].number}")
+        for name in _matches(incomplete, list(by_name))
+    ]
+
+
+def complete_family(ctx: Optional[click.Context], param: Optional[click.Parameter], incomplete: str) -> List[CompletionItem]:
+    """Completions for a family name (``X430``, ``DYNAMIXEL-P`` ...)."""
+    from dxlcli.registry import get_registry
+
+    try:
+        families = sorted({entry.family for entry in get_registry().entries})
+    except ValueError:  # InputError from a bad data file, as in complete_model
+        return []
+    return [CompletionItem(family) for family in _matches(incomplete, families)]
+
+
+class ModelName(click.ParamType):
+    """A model name or number, as typed (``xm430-w350``, ``XM430W350``, ``1020``).
+
+    The value is passed on unchanged: the command resolves it through the
+    registry, whose InputError carries the "did you mean" suggestion and exit
+    code 2. Completion offers the known names.
+    """
+
+    name = "model"
+
+    def convert(self, value: Any, param: Optional[click.Parameter], ctx: Optional[click.Context]) -> str:
+        text = str(value).strip()
+        if not text:
+            self.fail("a model name or number is required (e.g. XM430-W350 or 1020)", param, ctx)
+        return text
+
+    def shell_complete(self, ctx: click.Context, param: click.Parameter, incomplete: str) -> List[CompletionItem]:
+        return complete_model(ctx, param, incomplete)
+
+
+class FamilyName(click.ParamType):
+    """A family name as typed; the command checks it. Completion offers the known families."""
+
+    name = "family"
+
+    def shell_complete(self, ctx: click.Context, param: click.Parameter, incomplete: str) -> List[CompletionItem]:
+        return complete_family(ctx, param, incomplete)
+
+
+MODEL = ModelName()
+FAMILY = FamilyName()
