@@ -14,7 +14,7 @@ from __future__ import annotations
 import struct
 import time
 from dataclasses import dataclass, field
-from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple
+from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Set, Tuple
 
 from dxlcli.errors import BadReplyError, DeviceError, NoReplyError, PortError
 from dxlcli.protocol import (
@@ -255,25 +255,46 @@ class Bus:
         except NoReplyError:
             return None
 
-    def broadcast_ping(self, window_s: float, expect: Optional[int] = None) -> BroadcastResult:
-        """Broadcast ping; collect every reply that arrives within ``window_s`` (or ``expect`` of them)."""
+    def broadcast_ping(
+        self, window_s: float, *, quiet_s: Optional[float] = None, wanted: Optional[Set[int]] = None
+    ) -> BroadcastResult:
+        """Broadcast ping; collect replies for ``window_s`` after the request.
+
+        Stops early once every ID in ``wanted`` has answered, or (``quiet_s``)
+        when no byte has arrived for that long: replies sent back to back.
+        """
         wire = encode_instruction(builders.ping(BROADCAST_ID))
         result = BroadcastResult()
-        deadline = time.monotonic() + wire_time(len(wire), self.baud) + window_s
+        start = time.monotonic()
+        window_end = start + wire_time(len(wire), self.baud) + window_s
         self._write(wire)
-
-        def accept(status: StatusPacket) -> None:
-            if len(status.params) != 3:
-                return
-            if status.servo_id in result.replies:
-                result.duplicates.append(status.servo_id)
-                return
-            self._note_alert(status)
-            model, firmware = struct.unpack("<HB", status.params)
-            result.replies[status.servo_id] = PingReply(status.servo_id, model, firmware, status.error)
-
-        done = (lambda: len(result.replies) >= expect) if expect else (lambda: False)
-        result.bad = self._collect(accept, done, deadline)
+        parser = StreamParser(max_length=4096)
+        last_activity = start + wire_time(len(wire), self.baud)
+        while True:
+            now = time.monotonic()
+            deadline = window_end if quiet_s is None else min(window_end, last_activity + quiet_s)
+            if now >= deadline:
+                events = parser.close()
+            else:
+                before = parser.buffered
+                events = self._read_events(parser, deadline)
+                if events or parser.buffered != before:
+                    last_activity = time.monotonic()
+            for event in events:
+                if isinstance(event, BadFrame):
+                    result.bad.append(event)
+                elif isinstance(event.packet, StatusPacket) and len(event.packet.params) == 3:
+                    status = event.packet
+                    if status.servo_id in result.replies:
+                        result.duplicates.append(status.servo_id)
+                        continue
+                    self._note_alert(status)
+                    model, firmware = struct.unpack("<HB", status.params)
+                    result.replies[status.servo_id] = PingReply(status.servo_id, model, firmware, status.error)
+            if wanted is not None and wanted <= set(result.replies):
+                break
+            if now >= deadline and not parser.buffered:
+                break
         return result
 
     def read(self, servo_id: int, address: int, length: int) -> bytes:

@@ -14,10 +14,20 @@ from typing import Any, Dict, List, Optional
 import click
 
 from dxlcli import __version__
+from dxlcli.cli.context import AppContext
+from dxlcli.cli.options import common_options
 from dxlcli.errors import EXIT_CODES, EXIT_INTERNAL, DxlError
 
 # command name -> "module:attribute"; the order is the order of --help
 COMMANDS: Dict[str, str] = {
+    "scan": "dxlcli.cli.cmd_scan:scan",
+    "ping": "dxlcli.cli.cmd_ping:ping",
+    "read": "dxlcli.cli.cmd_read:read",
+    "write": "dxlcli.cli.cmd_write:write",
+    "dump": "dxlcli.cli.cmd_dump:dump",
+    "torque": "dxlcli.cli.cmd_torque:torque",
+    "action": "dxlcli.cli.cmd_action:action",
+    "ports": "dxlcli.cli.cmd_ports:ports",
     "frame": "dxlcli.cli.cmd_frame:frame",
     "models": "dxlcli.cli.cmd_models:models",
     "table": "dxlcli.cli.cmd_table:table",
@@ -69,7 +79,7 @@ class RootGroup(LazyGroup):
         try:
             return super().invoke(ctx)
         except DxlError as error:
-            if ctx.obj and ctx.obj.get("debug"):
+            if ctx.obj is not None and ctx.obj.debug:
                 raise
             raise CommandFailed(error) from error
         except (click.exceptions.ClickException, click.exceptions.Exit, click.exceptions.Abort):
@@ -77,7 +87,7 @@ class RootGroup(LazyGroup):
         except (KeyboardInterrupt, SystemExit, BrokenPipeError):
             raise
         except Exception as error:  # a bug: say so in one line
-            if ctx.obj and ctx.obj.get("debug"):
+            if ctx.obj is not None and ctx.obj.debug:
                 raise
             message = f"internal error: {type(error).__name__}: {error}; rerun with --debug and report it"
             click.echo(f"Error: {message}", err=True)
@@ -85,6 +95,14 @@ class RootGroup(LazyGroup):
 
 
 COMMAND_SUMMARIES: Dict[str, str] = {
+    "scan": "Find every servo: all baud rates, all IDs.",
+    "ping": "Model and firmware of each ID.",
+    "read": "Read items by name (or ADDRESS:SIZE) from one or more servos.",
+    "write": "Write items, checked against the control table first.",
+    "dump": "The whole control table of a servo, named and decoded.",
+    "torque": "Turn torque on or off.",
+    "action": "Carry out instructions held by Reg Write.",
+    "ports": "List serial ports and likely DYNAMIXEL adapters.",
     "frame": "Build packets as hex, or decode hex/binary captures.",
     "models": "List every known model with its number and family.",
     "table": "Show a model's control table.",
@@ -100,14 +118,23 @@ COMMAND_SUMMARIES: Dict[str, str] = {
 )
 @click.version_option(__version__, "-V", "--version", prog_name="dxl", message="%(prog)s %(version)s")
 @click.option("--debug", is_flag=True, help="Show tracebacks instead of one-line errors.")
+@common_options
 @click.pass_context
 def cli(ctx: click.Context, debug: bool) -> None:
     """dxlcli: a bench tool for ROBOTIS DYNAMIXEL servos (Protocol 2.0).
 
-    Try it with no hardware: every command takes --port sim:// (a simulated bus).
+    Try it with no hardware: every bus command takes --port sim:// (a
+    simulated bench of three servos); 'dxl sim init bench.yaml' writes one
+    that keeps its changes. Options given here apply to the command after.
+
+    \b
+      dxl --port sim:// scan
+      dxl --port sim:// read 1 "Present Position" --units
+      dxl frame decode FF FF FD 00 01 03 00 01 19 4E
     """
-    ctx.ensure_object(dict)
-    ctx.obj["debug"] = debug
+    obj = ctx.ensure_object(AppContext)
+    obj.debug = debug
+    ctx.call_on_close(obj.close)
 
 
 def main() -> None:

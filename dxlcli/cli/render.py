@@ -112,3 +112,163 @@ def frame_entries(entries: Iterable[Dict[str, Any]]) -> None:
         if entry.get("problem") and entry["crc_ok"]:
             click.echo(f"    malformed: {entry['problem']}")
         click.echo(f"    raw: {entry['raw']}")
+
+
+# ---------------------------------------------------------------- bus commands
+def id_ranges(ids: Sequence[int]) -> str:
+    """[0, 1, 2, 5, 7, 8] -> '0-2,5,7-8'."""
+    parts, run = [], []
+    for servo_id in sorted(ids):
+        if run and servo_id == run[-1] + 1:
+            run.append(servo_id)
+            continue
+        if run:
+            parts.append(f"{run[0]}-{run[-1]}" if len(run) > 1 else str(run[0]))
+        run = [servo_id]
+    if run:
+        parts.append(f"{run[0]}-{run[-1]}" if len(run) > 1 else str(run[0]))
+    return ",".join(parts)
+
+
+def _baud_text(rate: int) -> str:
+    from dxlcli.ops.targets import format_baud
+
+    return format_baud(rate)
+
+
+class ScanStream:
+    """Scan output as it happens: a progress bar over rates (stderr), a line per servo (stdout)."""
+
+    def __init__(self, json: bool, quiet: bool, total: int) -> None:
+        self.json, self.quiet, self.total = json, quiet, total
+        self.progress: Any = None
+        self.task: Any = None
+        self.header_done = False
+
+    def __enter__(self) -> "ScanStream":
+        if not self.quiet and sys.stderr.isatty() and "NO_COLOR" not in os.environ:
+            from rich.progress import Progress
+
+            self.progress = Progress(transient=True, console=_stderr_console())
+            self.progress.start()
+            self.task = self.progress.add_task("scanning", total=self.total)
+        return self
+
+    def __exit__(self, *exc: Any) -> None:
+        if self.progress is not None:
+            self.progress.stop()
+
+    def rate(self, url: str, rate: int) -> None:
+        if self.progress is not None:
+            if self.header_done or self.progress.tasks[0].completed:
+                self.progress.advance(self.task)
+            self.progress.update(self.task, description=f"{url} at {_baud_text(rate)}")
+            self.header_done = True
+
+    def found(self, found: Any) -> None:
+        if self.json:
+            return
+        line = f"ID {found.servo_id:>3}  {found.model or '?':<18} model {found.model_number:<5}  firmware {found.firmware:<3}  {_baud_text(found.baud):<10}  {found.port}"
+        if found.alert:
+            line += "  ALERT"
+        if self.progress is not None:
+            self.progress.console.print(line, highlight=False, markup=False, soft_wrap=True, style=None)
+            # results belong on stdout, the bar on stderr
+        click.echo(line) if self.progress is None else _stdout_echo(line)
+
+
+def _stdout_echo(line: str) -> None:
+    click.echo(line)
+
+
+def _stderr_console() -> Any:
+    from rich.console import Console
+
+    return Console(stderr=True)
+
+
+def scan_summary(found: Sequence[Any], results: Sequence[Any]) -> None:
+    by_rate: Dict[int, int] = {}
+    for f in found:
+        by_rate[f.baud] = by_rate.get(f.baud, 0) + 1
+    rates = ", ".join(f"{count} at {_baud_text(rate)}" for rate, count in by_rate.items())
+    ports = ", ".join(r.port for r in results)
+    note(f"{len(found)} servo(s) found on {ports}: {rates}")
+
+
+def alerts(settings: Any, report: Sequence[Dict[str, Any]]) -> None:
+    for entry in report:
+        names = ", ".join(entry["errors"]) or "no bits readable"
+        settings.note(f"warning: ID {entry['id']} reports a hardware alert: {names}; 'dxl reboot {entry['id']}' clears it once the cause is fixed")
+
+
+def _value_text(record: Dict[str, Any], units: bool) -> List[str]:
+    cells = [str(record["value"])]
+    if units:
+        cells.append("" if record.get("unit_value") is None else f"{record['unit_value']:g} {record['unit']}")
+    cells.append(record.get("meaning", ""))
+    return cells
+
+
+def item_values(records: Sequence[Dict[str, Any]], units: bool) -> None:
+    columns = ["ID", "Item", "Value"] + (["In units"] if units else []) + ["Meaning"]
+    rows = [[r["id"], r["item"]] + _value_text(r, units) for r in records]
+    if not any(r.get("meaning") for r in records):
+        columns = columns[:-1]
+        rows = [row[:-1] for row in rows]
+    table(None, columns, rows, {"ID": "right", "Value": "right", "In units": "right"})
+
+
+def written(records: Sequence[Dict[str, Any]]) -> None:
+    for r in records:
+        state = "verified" if r.get("verified") else ("held until Action" if r.get("registered") else "written")
+        extra = " (torque off for the write, back on)" if r.get("torque_restored") else ""
+        click.echo(f"ID {r['id']}: {r['item']} = {r['value']} {state}{extra}")
+
+
+def dump_table(dump: Dict[str, Any]) -> None:
+    title = f"ID {dump['id']}: {dump['model']} (model {dump['model_number']}, firmware {dump['firmware']}), {dump['reads']} read(s)"
+    rows = []
+    for r in dump["items"]:
+        unit = "" if r["unit_value"] is None else f"{r['unit_value']:g} {r['unit']}"
+        rows.append([r["address"], r["name"] + (" *" if r["differs"] else ""), r["access"], r["area"], r["value"], unit, r.get("meaning", ""), "" if r["initial"] is None else r["initial"]])
+    table(title, ["Addr", "Item", "Access", "Area", "Value", "In units", "Meaning", "Initial"], rows, {"Addr": "right", "Value": "right", "In units": "right", "Initial": "right"})
+
+
+def watch(sample: Any, interval: float, units: bool, as_json: bool) -> None:
+    """Read again every ``interval`` seconds until Ctrl-C: a live table, or NDJSON lines."""
+    import time
+
+    live = None
+    try:
+        if not as_json and use_color():
+            from rich.live import Live
+
+            live = Live(auto_refresh=False)
+            live.start()
+        while True:
+            started = time.monotonic()
+            records = sample()
+            if as_json:
+                emit_json_line({"time": round(time.time(), 3), "values": records})
+            elif live is not None:
+                live.update(_rich_values(records, units), refresh=True)
+            else:
+                click.echo("  ".join(f"ID {r['id']} {r['item']}={r['value']}" for r in records))
+            time.sleep(max(0.0, interval - (time.monotonic() - started)))
+    except KeyboardInterrupt:
+        pass
+    finally:
+        if live is not None:
+            live.stop()
+
+
+def _rich_values(records: Sequence[Dict[str, Any]], units: bool) -> Any:
+    from rich.table import Table
+
+    grid = Table(header_style="bold")
+    for column in ["ID", "Item", "Value"] + (["In units"] if units else []):
+        grid.add_column(column)
+    for r in records:
+        grid.add_row(str(r["id"]), r["item"], *_value_text(r, units)[: 2 if units else 1])
+    return grid

@@ -86,3 +86,58 @@ class FamilyName(click.ParamType):
 
 MODEL = ModelName()
 FAMILY = FamilyName()
+
+
+class BaudRate(click.ParamType):
+    """A baud rate: ``57600``, ``57.6k``, ``1M``, ``1000000``, ``4.5M``."""
+
+    name = "rate"
+
+    def convert(self, value: Any, param: Optional[click.Parameter], ctx: Optional[click.Context]) -> int:
+        if isinstance(value, int):
+            return value
+        from dxlcli.errors import InputError
+        from dxlcli.ops.targets import parse_baud
+
+        try:
+            return parse_baud(value)
+        except InputError as error:
+            self.fail(str(error), param, ctx)
+
+    def shell_complete(self, ctx: click.Context, param: click.Parameter, incomplete: str) -> List[CompletionItem]:
+        rates = ["9600", "57600", "115200", "1M", "2M", "3M", "4M", "4.5M", "6M", "10.5M"]
+        return [CompletionItem(r) for r in rates if r.lower().startswith(incomplete.lower())]
+
+
+class IdList(click.ParamType):
+    """Servo IDs: ``1``, ``1,2,5``, ``1-20,30`` (and ``all`` where the command allows it)."""
+
+    name = "ids"
+
+    def __init__(self, allow_all: bool = False) -> None:
+        self.allow_all = allow_all
+
+    def convert(self, value: Any, param: Optional[click.Parameter], ctx: Optional[click.Context]) -> Any:
+        if isinstance(value, list) or value is None:
+            return value
+        from dxlcli.errors import InputError
+        from dxlcli.ops.targets import parse_ids
+
+        try:
+            return parse_ids(value, allow_all=self.allow_all)
+        except InputError as error:
+            self.fail(str(error), param, ctx)
+
+
+def complete_item(ctx: click.Context, param: click.Parameter, incomplete: str) -> List[CompletionItem]:
+    """Item names from the registry (the --model given, else the X430 table), as one shell word."""
+    from dxlcli.registry import get_registry
+
+    try:
+        registry = get_registry()
+        model = (ctx.params.get("model") if ctx and ctx.params else None) or "XM430-W350"
+        table = registry.model(model)
+    except ValueError:
+        return []
+    names = [item.name for item in table.items]
+    return [CompletionItem(name) for name in _matches(incomplete, names)]

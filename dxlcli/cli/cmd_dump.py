@@ -1,0 +1,59 @@
+"""`dxl dump ID|all`"""
+
+from __future__ import annotations
+
+from typing import List, Optional
+
+import click
+
+from dxlcli.cli.context import app
+from dxlcli.cli.options import common_options
+from dxlcli.cli.types import IdList
+
+
+@click.command()
+@click.argument("ids", type=IdList(allow_all=True))
+@click.option("--area", type=click.Choice(["eeprom", "ram"]), default=None, help="Only one memory area.")
+@click.option("--format", "fmt", type=click.Choice(["table", "yaml", "json"]), default=None, help="Output format (default table; --json means json).")
+@common_options
+def dump(ids: Optional[List[int]], area: Optional[str], fmt: Optional[str]) -> None:
+    """The whole control table of each ID, in as few reads as possible.
+
+    Every item named and decoded (baud code as a rate, operating mode by name,
+    hardware error bits by name); items that differ from their initial value
+    are marked with *. The YAML form is what 'dxl restore' reads. IDS may be
+    'all': every servo a broadcast ping finds at --baud.
+
+    \b
+      dxl dump 1
+      dxl dump 1 --format yaml > servo1.yaml
+      dxl dump all --format yaml > bus.yaml
+    """
+    from dxlcli.cli import render
+    from dxlcli.ops.dump import dump_document, dump_servo, dump_yaml
+    from dxlcli.ops.scan import broadcast_window
+
+    settings = app()
+    session = settings.session()
+    if ids is None:
+        bus = session.bus
+        found = bus.broadcast_ping(broadcast_window(252, bus.baud, bus.latency_s))
+        ids = sorted(found.replies)
+        for reply in found.replies.values():
+            session.remember(reply)
+        if not ids:
+            from dxlcli.errors import NoReplyError
+
+            raise NoReplyError(f"no servo answered a broadcast ping at {bus.baud} bps on {bus.url}; check --baud, or run 'dxl scan'")
+    dumps = [dump_servo(session, servo_id, area) for servo_id in ids]
+    fmt = fmt or ("json" if settings.json else "table")
+    if fmt == "json":
+        document = dump_document(dumps, str(session.bus.url), session.bus.baud)
+        for servo, full in zip(document["servos"], dumps):
+            servo["items"] = full["items"]
+        render.emit_json(document)
+    elif fmt == "yaml":
+        render.emit_text(dump_yaml(dump_document(dumps, str(session.bus.url), session.bus.baud)).rstrip("\n"))
+    else:
+        for full in dumps:
+            render.dump_table(full)

@@ -1,0 +1,47 @@
+"""`dxl read ID[,ID...] ITEM...`"""
+
+from __future__ import annotations
+
+import time
+from typing import List, Optional, Tuple
+
+import click
+
+from dxlcli.cli.context import app
+from dxlcli.cli.options import common_options
+from dxlcli.cli.types import IdList, complete_item
+
+
+@click.command()
+@click.argument("ids", type=IdList())
+@click.argument("items", nargs=-1, required=True, shell_complete=complete_item)
+@click.option("--units", is_flag=True, help="Also show each value in its unit (deg, rpm, mA, V, degC, %).")
+@click.option("--fast", is_flag=True, help="Several IDs: use Fast Sync/Bulk Read (firmware that has it).")
+@click.option("--watch", "watch", is_flag=False, flag_value=0.5, default=None, type=click.FloatRange(min=0.02), metavar="[SECONDS]", help="Repeat every SECONDS (default 0.5) until Ctrl-C.")
+@common_options
+def read(ids: List[int], items: Tuple[str, ...], units: bool, fast: bool, watch: Optional[float]) -> None:
+    """Read ITEMs (names such as "Present Position", or ADDRESS:SIZE) from IDs.
+
+    The model of each ID comes from a ping (once per run). Several items on one
+    servo are read in one Read; several IDs in one Sync Read (or Bulk Read
+    when their models differ).
+
+    \b
+      dxl read 1 "Present Position" --units
+      dxl read 1,2 present_position present_velocity --json
+      dxl read 1 132:4 --watch 0.2
+    """
+    from dxlcli.cli import render
+    from dxlcli.ops.items import alert_report, read_items
+
+    settings = app()
+    session = settings.session()
+    if watch is None:
+        records = read_items(session, ids, items, fast=fast, units=units)
+        if settings.json:
+            render.emit_json(records)
+        else:
+            render.item_values(records, units)
+        render.alerts(settings, alert_report(session))
+        return
+    render.watch(lambda: read_items(session, ids, items, fast=fast, units=units), watch, units, settings.json)

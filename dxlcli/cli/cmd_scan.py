@@ -1,0 +1,74 @@
+"""`dxl scan`: find every servo on one or more ports."""
+
+from __future__ import annotations
+
+from typing import List, Optional, Tuple
+
+import click
+
+from dxlcli.cli.context import app
+from dxlcli.cli.options import link_options, output_options
+from dxlcli.cli.types import IdList
+
+
+@click.command()
+@click.option("-p", "--port", "ports", multiple=True, metavar="PORT", help="Port to scan; repeat for several (default: --port of dxl, DXL_PORT, or the one adapter found).")
+@click.option("-b", "--baud", "bauds", default="all", show_default=True, metavar="RATES", help="Rates to try: a list like 57600,1M or 'all' (every X-series rate, 57600 first).")
+@click.option("--ids", type=IdList(), default="0-252", show_default=True, help="IDs to look for, e.g. 1-20,30.")
+@click.option("--fast", "mode", flag_value="fast", help="Broadcast ping only, and stop listening as soon as the line goes quiet (assumes replies back to back).")
+@click.option("--thorough", "mode", flag_value="thorough", help="Also ping every ID one by one: finds servos that a collision hid.")
+@link_options
+@output_options
+def scan(ports: Tuple[str, ...], bauds: str, ids: List[int], mode: Optional[str]) -> None:
+    """Find every servo: model, firmware, baud rate and port of each ID.
+
+    One broadcast ping per baud rate (not 253 pings), listening long enough
+    for the slowest reply spacing firmware uses; --fast listens only until the
+    line goes quiet, --thorough adds a ping per ID. Results stream as they come.
+
+    Exit status 3 when no servo answered.
+
+    \b
+      dxl scan --port sim://
+      dxl scan --port /dev/ttyUSB0 --baud 57600,1M --ids 1-20 --json
+    """
+    from dxlcli.cli import render
+    from dxlcli.errors import NoReplyError
+    from dxlcli.ops.scan import scan_bus
+    from dxlcli.ops.targets import format_baud, parse_bauds
+
+    settings = app()
+    rates = parse_bauds(bauds)
+    urls = list(ports) or [settings.port_url()]
+    results = []
+    streamer = render.ScanStream(json=settings.json, quiet=settings.quiet, total=len(rates) * len(urls))
+    with streamer:
+        for url in urls:
+            bus = settings.connect(url, rates[0])
+            try:
+                rounds = 1 + (bus.retries if bus.retries else 0)
+                results.append(
+                    scan_bus(bus, rates, ids, mode=mode or "default", rounds=rounds, on_found=streamer.found, on_rate=lambda r, u=url: streamer.rate(u, r))
+                )
+            finally:
+                bus.close()
+    found = [f for result in results for f in result.found]
+    if settings.json:
+        render.emit_json([f.to_json() for f in found])
+    for result in results:
+        unsure = [r for r in result.rates if r.unsure]
+        for report in unsure:
+            dup = f" (ID {', '.join(map(str, report.duplicates))} answered twice)" if report.duplicates else ""
+            settings.note(
+                f"warning: at {format_baud(report.baud)} on {result.port}, {report.garbage_bytes} bytes formed no packet{dup}: "
+                "two servos may share an ID, or noise hid a reply; rerun with --thorough or 'dxl doctor'"
+            )
+    if not found:
+        tried = ", ".join(format_baud(r) for r in rates)
+        raise NoReplyError(
+            f"no servo answered on {', '.join(urls)} at {tried} (IDs {render.id_ranges(ids)}); check power "
+            "(a U2D2 does not power servos), wiring and connector (TTL or RS-485), a Protocol 1.0 device "
+            "('dxl doctor'), or set the adapter latency timer to 1 ms"
+        )
+    if not settings.json:
+        render.scan_summary(found, results)

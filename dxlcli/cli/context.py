@@ -1,0 +1,113 @@
+"""AppContext: the settings of one `dxl` run, and the bus it opens on first use.
+
+Lives on ctx.obj. Options from the root group and from the command land
+here (the command's win). The port is opened once, when a command first asks
+for the bus, and closed when the run ends.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Optional
+
+import click
+
+DEFAULT_BAUD = 57600
+
+
+class AppContext:
+    """Settings and the lazily opened bus of one run."""
+
+    def __init__(self) -> None:
+        self.debug = False
+        self.json = False
+        self.quiet = False
+        self.verbose = False
+        self.yes = False
+        self.dry_run = False
+        self.port: Optional[str] = None
+        self.baud: int = DEFAULT_BAUD
+        self.timeout_ms: Optional[float] = None
+        self.retries: Optional[int] = None
+        self._bus: Any = None
+        self._session: Any = None
+        self._noted = set()
+
+    # ------------------------------------------------------------ notes
+    def note(self, text: str, *, key: Optional[str] = None) -> None:
+        """A remark on stderr (suppressed by --quiet; once per key)."""
+        if self.quiet or (key is not None and key in self._noted):
+            return
+        if key is not None:
+            self._noted.add(key)
+        click.echo(text, err=True)
+
+    # ------------------------------------------------------------ bus
+    def port_url(self) -> str:
+        if self.port:
+            return self.port
+        from dxlcli.ops.connect import pick_default_port
+
+        chosen = pick_default_port()
+        self.note(f"using {chosen.device} ({chosen.likely_adapter}); give --port to choose another")
+        self.port = chosen.device
+        return chosen.device
+
+    def bus(self, baud: Optional[int] = None) -> Any:
+        """The Bus, opened on first call at ``baud`` (default --baud)."""
+        if self._bus is None:
+            url = self.port_url()
+            self._bus = self.connect(url, baud or self.baud)
+        elif baud is not None and baud != self._bus.baud:
+            self._bus.set_baud(baud)
+        return self._bus
+
+    def connect(self, url: str, baud: int) -> Any:
+        """A new Bus on ``url`` with this run's settings (scan opens one per port)."""
+        from dxlcli.ops.connect import connect, latency_timer_ms
+
+        bus = connect(
+            url,
+            baud,
+            retries=self.retries,
+            timeout_s=None if self.timeout_ms is None else self.timeout_ms / 1000.0,
+            on_traffic=self._show_traffic if self.verbose else None,
+        )
+        latency_ms = latency_timer_ms(url)
+        if latency_ms is not None and latency_ms > 1:
+            tty = url.rsplit("/", 1)[-1]
+            self.note(
+                f"note: {url} holds received bytes up to {latency_ms} ms (USB latency timer); "
+                f"'echo 1 | sudo tee /sys/bus/usb-serial/devices/{tty}/latency_timer' makes every command faster",
+                key="latency",
+            )
+        return bus
+
+    def session(self) -> Any:
+        if self._session is None:
+            from dxlcli.ops.session import Session
+
+            self._session = Session(self.bus())
+        return self._session
+
+    def _show_traffic(self, direction: str, data: bytes) -> None:
+        from dxlcli.ops.frames import decode_stream
+
+        arrow = ">" if direction == "tx" else "<"
+        for entry in decode_stream(data):
+            meaning = entry.get("summary") or entry.get("reason")
+            click.echo(f"{arrow} {entry['raw']} :: {meaning}", err=True)
+
+    def close(self) -> None:
+        if self._bus is not None:
+            self._bus.close()
+            self._bus = None
+            self._session = None
+
+
+def app(ctx: Optional[click.Context] = None) -> AppContext:
+    """The AppContext of the current run."""
+    ctx = ctx or click.get_current_context()
+    obj = ctx.find_object(AppContext)
+    if obj is None:
+        obj = ctx.ensure_object(AppContext)
+    return obj

@@ -1,0 +1,105 @@
+"""Parsing what users type for IDs and baud rates: ``1-20,30``, ``all``, ``1M``, ``4.5M``.
+
+Plain functions, shared by the CLI and by plan files. Imports errors only.
+"""
+
+from __future__ import annotations
+
+import re
+from typing import List, Optional
+
+from dxlcli.errors import InputError
+
+# Every rate some DYNAMIXEL family's Baud Rate table offers.
+DYNAMIXEL_RATES = (9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000, 6000000, 10500000)
+# The X series' table, factory default first, then the rates people use most.
+X_SERIES_SCAN_ORDER = (57600, 1000000, 115200, 2000000, 3000000, 4000000, 4500000, 9600)
+MAX_ID = 252
+
+_RATE = re.compile(r"^\s*(\d+(?:\.\d+)?)\s*([kKmM]?)(?:bps)?\s*$")
+
+
+def parse_baud(text: str) -> int:
+    """``57600``, ``57.6k``, ``1M``, ``1000000``, ``4.5M`` -> bps.
+
+    Raises:
+        InputError: not a rate.
+    """
+    match = _RATE.match(str(text))
+    if not match:
+        raise InputError(f"baud rate {text!r} is not a number; use e.g. 57600, 1M or 4.5M")
+    number, suffix = float(match.group(1)), match.group(2).lower()
+    rate = number * {"": 1, "k": 1_000, "m": 1_000_000}[suffix]
+    if rate != int(rate) or rate <= 0:
+        raise InputError(f"baud rate {text!r} is not a whole number of bps")
+    return int(rate)
+
+
+def parse_bauds(text: str) -> List[int]:
+    """A comma list of rates, or ``all`` (every X-series rate, factory default first)."""
+    if text.strip().lower() == "all":
+        return list(X_SERIES_SCAN_ORDER)
+    rates = []
+    for part in text.split(","):
+        if part.strip():
+            rate = parse_baud(part)
+            if rate not in rates:
+                rates.append(rate)
+    if not rates:
+        raise InputError("no baud rate given")
+    return rates
+
+
+def format_baud(rate: int) -> str:
+    """1000000 -> '1 Mbps', 57600 -> '57600 bps', 4500000 -> '4.5 Mbps'."""
+    if rate >= 1_000_000:
+        mega = rate / 1_000_000
+        return f"{mega:g} Mbps"
+    return f"{rate} bps"
+
+
+def parse_id(text: str, *, allow_broadcast: bool = False) -> int:
+    """One servo ID, 0..252 (or 254).
+
+    Raises:
+        InputError: not a number or out of range.
+    """
+    try:
+        value = int(str(text).strip(), 0) if str(text).strip().lower().startswith("0x") else int(str(text).strip())
+    except ValueError:
+        raise InputError(f"ID {text!r} is not a number; use 0..252") from None
+    if 0 <= value <= MAX_ID or (allow_broadcast and value == 254):
+        return value
+    raise InputError(f"ID {value} is out of range; use 0..252")
+
+
+def parse_ids(text: str, *, allow_all: bool = False) -> Optional[List[int]]:
+    """``1-20,30`` -> [1..20, 30]; ``all`` -> None (every servo found on the bus), when allowed.
+
+    Raises:
+        InputError: bad number, bad range, or an ID out of 0..252.
+    """
+    text = str(text).strip()
+    if text.lower() == "all":
+        if allow_all:
+            return None
+        raise InputError("'all' is not accepted here; give IDs like 1,2 or 1-20")
+    ids: List[int] = []
+    for part in text.split(","):
+        part = part.strip()
+        if not part:
+            continue
+        if "-" in part[1:]:
+            low_text, high_text = part.split("-", 1)
+            low, high = parse_id(low_text), parse_id(high_text)
+            if high < low:
+                raise InputError(f"ID range {part!r} runs backwards; write it low-high, e.g. {high}-{low}")
+            span = range(low, high + 1)
+        else:
+            span = range(parse_id(part), parse_id(part) + 1)
+        for servo_id in span:
+            if servo_id not in ids:
+                ids.append(servo_id)
+    if not ids:
+        raise InputError(f"no IDs in {text!r}; use e.g. 1,2 or 1-20")
+    return ids
