@@ -18,8 +18,9 @@ from dxlcli.cli.types import IdList, complete_item
 @click.option("--units", is_flag=True, help="Also show each value in its unit (deg, rpm, mA, V, degC, %).")
 @click.option("--fast", is_flag=True, help="Several IDs: use Fast Sync/Bulk Read (firmware that has it).")
 @click.option("--watch", "watch", is_flag=False, flag_value=0.5, default=None, type=click.FloatRange(min=0.02), metavar="[SECONDS]", help="Repeat every SECONDS (default 0.5) until Ctrl-C.")
+@click.option("--count", type=click.IntRange(min=1), default=None, help="With --watch: stop after this many samples.")
 @common_options
-def read(ids: List[int], items: Tuple[str, ...], units: bool, fast: bool, watch: Optional[float]) -> None:
+def read(ids: List[int], items: Tuple[str, ...], units: bool, fast: bool, watch: Optional[float], count: Optional[int]) -> None:
     """Read ITEMs (names such as "Present Position", or ADDRESS:SIZE) from IDs.
 
     The model of each ID comes from a ping (once per run). Several items on one
@@ -44,4 +45,4 @@ def read(ids: List[int], items: Tuple[str, ...], units: bool, fast: bool, watch:
             render.item_values(records, units)
         render.alerts(settings, alert_report(session))
         return
-    render.watch(lambda: read_items(session, ids, items, fast=fast, units=units), watch, units, settings.json)
+    render.watch(lambda: read_items(session, ids, items, fast=fast, units=units), watch, units, settings.json, count)

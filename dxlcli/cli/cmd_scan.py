@@ -7,12 +7,12 @@ from typing import List, Optional, Tuple
 import click
 
 from dxlcli.cli.context import app
-from dxlcli.cli.options import link_options, output_options
+from dxlcli.cli.options import complete_port, link_options, output_options
 from dxlcli.cli.types import IdList
 
 
 @click.command()
-@click.option("-p", "--port", "ports", multiple=True, metavar="PORT", help="Port to scan; repeat for several (default: --port of dxl, DXL_PORT, or the one adapter found).")
+@click.option("-p", "--port", "ports", multiple=True, metavar="PORT", shell_complete=complete_port, help="Port to scan; repeat for several (default: --port of dxl, DXL_PORT, or the one adapter found).")
 @click.option("-b", "--baud", "bauds", default="all", show_default=True, metavar="RATES", help="Rates to try: a list like 57600,1M or 'all' (every X-series rate, 57600 first).")
 @click.option("--ids", type=IdList(), default="0-252", show_default=True, help="IDs to look for, e.g. 1-20,30.")
 @click.option("--fast", "mode", flag_value="fast", help="Broadcast ping only, and stop listening as soon as the line goes quiet (assumes replies back to back).")

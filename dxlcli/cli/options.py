@@ -33,7 +33,7 @@ def _stack(*decorators: Callable) -> Callable:
     return apply
 
 
-def _complete_port(ctx: click.Context, param: click.Parameter, incomplete: str) -> list:
+def complete_port(ctx: click.Context, param: click.Parameter, incomplete: str) -> list:
     from click.shell_completion import CompletionItem
 
     try:
@@ -47,7 +47,7 @@ def _complete_port(ctx: click.Context, param: click.Parameter, incomplete: str) 
 
 port_option = click.option(
     "-p", "--port", envvar="DXL_PORT", expose_value=False, is_eager=False, callback=_store("port"),
-    shell_complete=_complete_port, metavar="PORT",
+    shell_complete=complete_port, metavar="PORT",
     help="Serial port or URL: /dev/ttyUSB0, COM3, socket://h:p, rfc2217://h:p, sim://[FILE] (env DXL_PORT).",
 )
 baud_option = click.option(

@@ -235,7 +235,7 @@ def dump_table(dump: Dict[str, Any]) -> None:
     table(title, ["Addr", "Item", "Access", "Area", "Value", "In units", "Meaning", "Initial"], rows, {"Addr": "right", "Value": "right", "In units": "right", "Initial": "right"})
 
 
-def watch(sample: Any, interval: float, units: bool, as_json: bool) -> None:
+def watch(sample: Any, interval: float, units: bool, as_json: bool, count: Optional[int] = None) -> None:
     """Read again every ``interval`` seconds until Ctrl-C: a live table, or NDJSON lines."""
     import time
 
@@ -246,7 +246,9 @@ def watch(sample: Any, interval: float, units: bool, as_json: bool) -> None:
 
             live = Live(auto_refresh=False)
             live.start()
-        while True:
+        taken = 0
+        while count is None or taken < count:
+            taken += 1
             started = time.monotonic()
             records = sample()
             if as_json:
@@ -255,7 +257,8 @@ def watch(sample: Any, interval: float, units: bool, as_json: bool) -> None:
                 live.update(_rich_values(records, units), refresh=True)
             else:
                 click.echo("  ".join(f"ID {r['id']} {r['item']}={r['value']}" for r in records))
-            time.sleep(max(0.0, interval - (time.monotonic() - started)))
+            if count is None or taken < count:
+                time.sleep(max(0.0, interval - (time.monotonic() - started)))
     except KeyboardInterrupt:
         pass
     finally:

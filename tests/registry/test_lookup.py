@@ -122,11 +122,13 @@ def test_out_of_range_refused():
 
 
 def test_size_limit_refused_without_documented_range():
-    goal = XM430.item("Goal Position")  # min/max null: the 4 signed bytes bound it
+    velocity = XM430.item("Present Velocity")  # min/max null: the 4 signed bytes bound it
     with pytest.raises(InputError, match=r"use -2147483648\.\.2147483647$"):
-        check_range(goal, 1 << 31)
-    with pytest.raises(InputError, match="does not fit Goal Position"):
-        to_bytes(goal, 1 << 31)
+        check_range(velocity, 1 << 31)
+    with pytest.raises(InputError, match="does not fit Present Velocity"):
+        to_bytes(velocity, 1 << 31)
+    with pytest.raises(InputError, match=r"use -1048575\.\.1048575$"):
+        check_range(XM430.item("Goal Position"), 1048576)  # the widest documented range (extended mode)
 
 
 def test_read_only_refused():

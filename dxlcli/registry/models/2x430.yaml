@@ -480,8 +480,8 @@ items:
   access: RW
   area: RAM
   initial: null
-  min: null
-  max: null
+  min: -1048575
+  max: 1048575
   unit: deg
   scale: 0.088
   signed: true
@@ -702,6 +702,8 @@ models:
   notes: Two axes, each with its own ID and table; factory IDs are 1 and 2 (e-manual default '1, 2');
     Baud Rate is shared.
 notes:
+- 'Goal Position min/max are the widest range the e-manual gives (Extended Position Control, -1,048,575..1,048,575);
+  in Position Control the firmware narrows it to Min/Max Position Limit (limited_by) and answers Data Limit Error.'
 - Each axis is a separate device on the bus with an identical table; the model number is the same for
   both axes.
 - The stored 2X e-manual revisions list neither Startup Configuration(60) nor Backup Ready(147), and the

@@ -529,8 +529,8 @@ items:
   access: RW
   area: RAM
   initial: null
-  min: null
-  max: null
+  min: -1048575
+  max: 1048575
   unit: deg
   scale: 0.088
   signed: true
@@ -848,6 +848,8 @@ models:
   - LED
   notes: Waterproof; no LED. e-manual gives Protocol Type default 1.
 notes:
+- 'Goal Position min/max are the widest range the e-manual gives (Extended Position Control, -1,048,575..1,048,575);
+  in Position Control the firmware narrows it to Min/Max Position Limit (limited_by) and answers Data Limit Error.'
 - 'Startup Configuration(60) and Backup Ready(147): on current e-manual pages (firmware v45+), absent
   from every SDK .model file; included.'
 - 'Acceleration Limit(40, 4 bytes): listed only in old e-manual revisions, absent from current pages and

@@ -494,8 +494,8 @@ items:
   access: RW
   area: RAM
   initial: null
-  min: null
-  max: null
+  min: -1048575
+  max: 1048575
   unit: deg
   scale: 0.088
   signed: true
@@ -739,6 +739,8 @@ models:
   notes: XC430-W240BB-T and XC430-T240BB-T (ball-bearing versions) report the same model number 1080 and
     use this table.
 notes:
+- 'Goal Position min/max are the widest range the e-manual gives (Extended Position Control, -1,048,575..1,048,575);
+  in Position Control the firmware narrows it to Min/Max Position Limit (limited_by) and answers Data Limit Error.'
 - 'No current sensing: no Current Limit(38) or Goal Current(102); address 126 is Present Load (0.1 %,
   -1000..1000). e-manual and SDK agree.'
 - 'Startup Configuration(60) and Backup Ready(147): on current e-manual pages, absent from the SDK .model

@@ -1,0 +1,104 @@
+"""`dxl sim init PATH` and `dxl sim serve [PATH]`: the simulated bus from the shell.
+
+`init` writes a starting bus file; `serve` puts a bus behind a pseudo-terminal
+so any program (the official dynamixel-sdk, too) can open it like a U2D2.
+Imports only click at module level: yaml, registry and sim load when a
+command runs. The logic lives in dxlcli.sim.world and dxlcli.sim.pty.
+"""
+
+from __future__ import annotations
+
+from typing import Optional, Tuple
+
+import click
+
+STAGGERS = ("back-to-back", "slot", "3ms")
+PROBABILITY = click.FloatRange(0.0, 1.0)
+
+
+@click.group("sim")
+def sim() -> None:
+    """Simulated bus: write a bus file, or serve one on a pseudo-terminal.
+
+    A bus file (YAML) lists servos by ID, model and baud rate; commands use it
+    with --port sim://PATH, and EEPROM changes are written back to it.
+    """
+
+
+@sim.command("init")
+@click.argument("path", type=click.Path(dir_okay=False, path_type=str))
+@click.option("--servo", "servos", multiple=True, metavar="ID:MODEL[@BAUD]",
+              help="A servo on the bus (repeat for more; BAUD defaults to 57600). Default: the built-in bench.")
+@click.option("--force", is_flag=True, help="Overwrite PATH if it exists.")
+def init(path: str, servos: Tuple[str, ...], force: bool) -> None:
+    """Write a starting bus file at PATH.
+
+    Without --servo it holds the built-in bench: ID 1 XM430-W350 and ID 2
+    XL430-W250 at 57600 bps, ID 3 XM430-W350 at 1000000 bps.
+
+    \b
+    Examples:
+      dxl sim init bench.yaml
+      dxl sim init arm.yaml --servo 1:XM430-W350 --servo 2:XM430-W350@1M --force
+    """
+    from pathlib import Path
+
+    from dxlcli.sim import world
+
+    entries = [world.parse_servo_spec(spec) for spec in servos]
+    bus = world.init_bus_file(Path(path), entries or None, force=force, labels=[f"--servo {s}" for s in servos])
+    summary = ", ".join(f"ID {s.servo_id} {s.table.model} @ {s.baud}" for s in bus.servos)
+    click.echo(f"wrote {path}: {summary}")
+
+
+@sim.command("serve")
+@click.argument("path", required=False, type=click.Path(dir_okay=False, path_type=str))
+@click.option("--link", metavar="NAME", type=click.Path(dir_okay=False, path_type=str),
+              help="Keep a symlink NAME to the pty while serving (removed on exit).")
+@click.option("--timing", type=click.Choice(["immediate", "wire"]), default="immediate", show_default=True,
+              help="wire: pace replies as a real bus would (10 bits a byte, Return Delay Time).")
+@click.option("--stagger", type=click.Choice(STAGGERS), default="back-to-back", show_default=True,
+              help="When each servo answers a broadcast ping (with --timing wire).")
+@click.option("--drop", type=PROBABILITY, default=0.0, metavar="P", help="Chance a reply is lost.")
+@click.option("--corrupt", type=PROBABILITY, default=0.0, metavar="P", help="Chance a reply has one byte flipped.")
+@click.option("--noise", type=PROBABILITY, default=0.0, metavar="P", help="Chance of garbage bytes before a reply.")
+@click.option("--silent", "silent", multiple=True, metavar="ID[,ID]", help="IDs that never answer (repeatable).")
+@click.option("--seed", type=int, default=None, metavar="N", help="Seed the fault dice, so a run repeats.")
+def serve(path: Optional[str], link: Optional[str], timing: str, stagger: str, drop: float, corrupt: float,
+          noise: float, silent: Tuple[str, ...], seed: Optional[int]) -> None:
+    """Serve a simulated bus on a pseudo-terminal until Ctrl-C.
+
+    Prints the pty's device path on stdout; any program can open it as if it
+    were a U2D2 (PATH is a bus file; default: the built-in bench). Servos
+    answer only at their own baud rate, read from the terminal at each request.
+
+    \b
+    Examples:
+      dxl sim serve bench.yaml --link /tmp/ttyDXL
+      dxl sim serve --timing wire --drop 0.05 --seed 1
+    """
+    import random
+    import sys
+    from pathlib import Path
+
+    from dxlcli.errors import InputError
+    from dxlcli.sim import pty, world
+
+    silent_ids = set()
+    for text in silent:
+        for part in text.split(","):
+            if not part.strip().isdigit() or not 0 <= int(part) <= 252:
+                raise InputError(f"bad --silent {text!r}; give IDs 0..252, e.g. --silent 3 or --silent 3,4")
+            silent_ids.add(int(part))
+    bus = world.get_bus(path or "")
+    faults = world.Faults(drop=drop, corrupt=corrupt, noise=noise, silent=silent_ids, rng=random.Random(seed))
+    server = pty.PtyServer(bus, timing=timing, stagger=stagger, faults=faults, link=Path(link) if link else None)
+
+    def announce(device: str) -> None:
+        click.echo(device)
+        sys.stdout.flush()
+        where = f"bus file {path}" if path else "the built-in bench"
+        via = f" (link {link})" if link else ""
+        click.echo(f"serving {len(bus.servos)} servos from {where} on {device}{via}; Ctrl-C to stop", err=True)
+
+    pty.run(server, announce)

@@ -1,0 +1,70 @@
+"""Shared fixtures: a CliRunner on `dxl`, and a fresh simulated bus file per test."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Callable, List, Optional
+
+import pytest
+from click.testing import CliRunner
+
+BENCH = """\
+servos:
+  - {id: 1, model: XM430-W350, baud: 57600}
+  - {id: 2, model: XM430-W350, baud: 57600}
+  - {id: 3, model: XL430-W250, baud: 1000000}
+"""
+
+
+@pytest.fixture(autouse=True)
+def fresh_simulator():
+    """Every test starts with no in-process simulated bus (bus files are read again)."""
+    from dxlcli.sim import world
+
+    world.forget_buses()
+    yield
+    world.forget_buses()
+
+
+def make_runner() -> CliRunner:
+    try:
+        return CliRunner(mix_stderr=False)  # click 8.1 (Python 3.9)
+    except TypeError:
+        return CliRunner()  # click 8.2+ keeps stderr apart
+
+
+def stderr_of(result) -> str:
+    return result.stderr if result.stderr_bytes is not None else result.output
+
+
+@pytest.fixture
+def bench(tmp_path: Path) -> Path:
+    """A bus file: IDs 1 and 2 (XM430-W350) at 57600, ID 3 (XL430-W250) at 1 Mbps."""
+    path = tmp_path / "bench.yaml"
+    path.write_text(BENCH)
+    return path
+
+
+class Dxl:
+    """Runs `dxl` in process against a simulated port."""
+
+    def __init__(self, port: str) -> None:
+        self.port = port
+        self.runner = make_runner()
+
+    def __call__(self, *args: str, port: Optional[str] = None, input: Optional[str] = None):
+        from dxlcli.cli import cli
+
+        argv: List[str] = ["--port", port or self.port] + list(args)
+        return self.runner.invoke(cli, argv, catch_exceptions=False, prog_name="dxl", input=input)
+
+    def json(self, *args: str, **kwargs):
+        result = self(*args, "--json", **kwargs)
+        assert result.exit_code == 0, stderr_of(result)
+        return json.loads(result.stdout)
+
+
+@pytest.fixture
+def dxl(bench: Path) -> Dxl:
+    return Dxl(f"sim://{bench}")
