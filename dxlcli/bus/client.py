@@ -210,6 +210,43 @@ class Bus:
         missing = [i for i in expected if i not in got]
         raise self._failure(packet, missing, corrupt, wire)
 
+    def exchange_any(self, packet: InstructionPacket, ids: Sequence[int], data_length: int = 0) -> Optional[StatusPacket]:
+        """Send once; the first status from any of ``ids`` (a write of ID is answered by the new ID), or None.
+
+        No retries: the caller decides what a lost reply means, because sending
+        the same change twice may not be safe.
+        """
+        wire = encode_instruction(packet)
+        got: List[StatusPacket] = []
+        deadline = time.monotonic() + self.window(len(wire), STATUS_OVERHEAD + data_length, 1)
+        self._write(wire)
+
+        def accept(status: StatusPacket) -> None:
+            if status.servo_id in ids and not got:
+                self._note_alert(status)
+                got.append(status)
+
+        self._collect(accept, lambda: bool(got), deadline)
+        return got[0] if got else None
+
+    def raw_exchange(self, wire: bytes, window_s: float) -> bytes:
+        """Send raw bytes (another protocol's, for diagnosis); return what arrives within ``window_s``."""
+        deadline = time.monotonic() + wire_time(len(wire), self.baud) + window_s
+        self._write(wire)
+        received = bytearray()
+        while True:
+            remaining = deadline - time.monotonic()
+            if remaining <= 0:
+                return bytes(received)
+            try:
+                self.port.timeout = remaining
+                chunk = self.port.read(max(1, self.port.in_waiting))
+            except Exception as error:
+                raise PortError(f"port {self.url} failed while receiving: {error}") from error
+            if chunk and self.on_traffic:
+                self.on_traffic("rx", chunk)
+            received += chunk
+
     def _failure(self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes) -> Exception:
         ids = ", ".join(str(i) for i in missing)
         who = f"ID {ids}" if len(missing) == 1 else f"IDs {ids}"

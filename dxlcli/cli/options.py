@@ -71,6 +71,9 @@ output_options = _stack(
                  help="Print every frame sent and received (hex and decoded) on stderr."),
 )
 
+yes_option = click.option("-y", "--yes", is_flag=True, default=None, expose_value=False, callback=_store("yes"),
+                          help="Do not ask for confirmation (for scripts).")
+
 safety_options = _stack(
     click.option("-y", "--yes", is_flag=True, default=None, expose_value=False, callback=_store("yes"),
                  help="Do not ask for confirmation (for scripts)."),
@@ -82,3 +85,21 @@ safety_options = _stack(
 def common_options(function: Callable) -> Callable:
     """Port, link and output options: what every bus command takes."""
     return output_options(port_options(function))
+
+
+def confirm(question: str) -> None:
+    """Ask on the terminal unless --yes; a "no" or no answer changes nothing.
+
+    Raises:
+        DxlError (exit 1): declined. InputError (exit 2): no one to ask.
+    """
+    from dxlcli.errors import DxlError, InputError
+
+    if app().yes:
+        return
+    try:
+        answer = click.confirm(question, default=False, err=True)
+    except click.exceptions.Abort:
+        raise InputError("no confirmation (stdin closed): nothing was changed; add --yes to run without asking") from None
+    if not answer:
+        raise DxlError("not confirmed: nothing was changed")

@@ -275,3 +275,14 @@ def _rich_values(records: Sequence[Dict[str, Any]], units: bool) -> Any:
     for r in records:
         grid.add_row(str(r["id"]), r["item"], *_value_text(r, units)[: 2 if units else 1])
     return grid
+
+
+def doctor_report(report: Dict[str, Any]) -> None:
+    marks = {"ok": "ok  ", "warning": "warn", "problem": "FAIL"}
+    click.echo(f"dxl doctor: {report['port']}")
+    for s in report["servos"]:
+        click.echo(f"  found ID {s['id']} {s['model']} at {_baud_text(s['baud'])}")
+    for f in report["findings"]:
+        click.echo(f"[{marks[f['level']]}] {f['check']}: {f['finding']}")
+        if f.get("next_step"):
+            click.echo(f"       next: {f['next_step']}")

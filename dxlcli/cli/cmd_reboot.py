@@ -1,0 +1,38 @@
+"""`dxl reboot ID...|all`"""
+
+from __future__ import annotations
+
+from typing import Tuple
+
+import click
+
+from dxlcli.cli.context import app
+from dxlcli.cli.options import common_options
+
+
+@click.command()
+@click.argument("targets", nargs=-1, required=True, metavar="ID...|all")
+@common_options
+def reboot(targets: Tuple[str, ...]) -> None:
+    """Reboot servos and report how long each took to answer again.
+
+    RAM items return to their initial values (torque off); EEPROM is kept.
+    A reboot also clears a hardware alert once its cause is gone.
+    """
+    from dxlcli.cli import render
+    from dxlcli.ops.identity import taken_ids
+    from dxlcli.ops.maintenance import reboot as do_reboot
+    from dxlcli.ops.targets import parse_ids
+
+    settings = app()
+    session = settings.session()
+    if targets == ("all",):
+        ids = sorted(taken_ids(session))
+    else:
+        ids = [i for t in targets for i in parse_ids(t)]
+    results = do_reboot(session, ids)
+    if settings.json:
+        render.emit_json(results)
+    else:
+        for r in results:
+            render.emit_text(f"ID {r['id']} rebooted, answering again after {r['answered_after_s'] * 1000:.0f} ms")

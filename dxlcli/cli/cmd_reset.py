@@ -1,0 +1,54 @@
+"""`dxl reset ID [--keep id|id-baud|none]`"""
+
+from __future__ import annotations
+
+from typing import Optional
+
+import click
+
+from dxlcli.cli.context import app
+from dxlcli.cli.options import common_options, confirm, yes_option
+
+
+@click.command()
+@click.argument("servo_id", metavar="ID")
+@click.option("--keep", type=click.Choice(["id", "id-baud", "none"]), default="id-baud", show_default=True,
+              help="What survives the reset: ID (option 0x01), ID and baud rate (0x02), nothing (0xFF).")
+@click.option("--backup", "backup", type=click.Path(dir_okay=False), default=None,
+              help="Where to save the control table first (default: a new file under $DXL_BACKUP_DIR or ~/.local/state/dxlcli/backups).")
+@yes_option
+@common_options
+def reset(servo_id: str, keep: str, backup: Optional[str]) -> None:
+    """Factory reset, with a backup first and the servo found again after.
+
+    The whole control table is saved (the 'dxl dump' YAML, which 'dxl
+    restore' reads) and its path printed before anything is sent. After the
+    reset the servo is looked for at the ID and rate the option leaves it with.
+    Asks first unless --yes. ID 254 with --keep none is refused: firmware
+    ignores a broadcast reset of everything.
+    """
+    from pathlib import Path
+
+    from dxlcli.cli import render
+    from dxlcli.errors import InputError
+    from dxlcli.ops.maintenance import backup_servo, factory_reset, reset_conflict, reset_target
+    from dxlcli.ops.targets import format_baud, parse_id
+
+    settings = app()
+    target_id = parse_id(servo_id, allow_broadcast=True)
+    if target_id == 254:
+        raise InputError("firmware ignores a broadcast factory reset (ID 254); reset servos one at a time")
+    session = settings.session()
+    info = session.info(target_id)
+    after = reset_target(session, target_id, keep)
+    conflict = reset_conflict(session, target_id, keep)
+    if conflict:
+        settings.note(f"warning: {conflict}")
+    path = backup_servo(session, target_id, Path(backup) if backup else None)
+    settings.note(f"backup of ID {target_id} written to {path}")
+    confirm(f"Factory reset ID {target_id} ({info.model}), keeping {keep}? It will answer as ID {after['id']} at {format_baud(after['baud'])}")
+    result = factory_reset(session, target_id, keep, path)
+    if settings.json:
+        render.emit_json(result)
+    else:
+        render.emit_text(f"ID {target_id} reset ({keep} kept); it answers as ID {result['new_id']} at {format_baud(result['baud'])}; backup: {result['backup']}")

@@ -1,0 +1,57 @@
+"""`dxl set-baud ID|all RATE`"""
+
+from __future__ import annotations
+
+import click
+
+from dxlcli.cli.context import app
+from dxlcli.cli.options import common_options, confirm, yes_option
+from dxlcli.cli.types import BaudRate
+
+
+@click.command("set-baud")
+@click.argument("target", metavar="ID|all")
+@click.argument("rate", type=BaudRate())
+@yes_option
+@common_options
+def set_baud(target: str, rate: int) -> None:
+    """Move a servo (or all that answer at --baud) to RATE, following and verifying it.
+
+    Writes the family's code for RATE, switches the port to RATE and pings;
+    if the servo is not there it is looked for at the other rates, and the
+    message says where it went. Warns (and asks) before a rate many adapters
+    cannot do, or one that splits the bus.
+
+    \b
+      dxl set-baud 1 1M
+      dxl --baud 1M set-baud all 57600 --yes
+    """
+    from dxlcli.cli import render
+    from dxlcli.errors import NoReplyError
+    from dxlcli.ops.identity import baud_warnings, set_baud as change_baud, taken_ids
+    from dxlcli.ops.targets import format_baud, parse_id
+
+    settings = app()
+    session = settings.session()
+    if target == "all":
+        found = taken_ids(session)
+        ids = sorted(found)
+        for reply in found.values():
+            session.remember(reply)
+        if not ids:
+            raise NoReplyError(f"no servo answered at {session.bus.baud} bps on {session.bus.url}; give --baud, or run 'dxl scan'")
+    else:
+        ids = [parse_id(target)]
+        session.info(ids[0])
+    warnings = baud_warnings(session, ids, rate)
+    for warning in warnings:
+        settings.note(f"warning: {warning}")
+    if warnings:
+        confirm(f"Move ID {', '.join(map(str, ids))} to {format_baud(rate)} anyway?")
+    results = change_baud(session, ids, rate, note=settings.note)
+    if settings.json:
+        render.emit_json(results)
+    else:
+        for r in results:
+            render.emit_text(f"ID {r['id']} ({r['model']}) now runs at {format_baud(r['baud'])} (was {format_baud(r['old_baud'])}), verified")
+        settings.note(f"use --baud {rate} to reach it from now on")

@@ -1,0 +1,42 @@
+"""Backup files: a dump written before anything destructive, never over another file."""
+
+from __future__ import annotations
+
+import datetime
+import os
+from pathlib import Path
+from typing import Optional
+
+from dxlcli.errors import InputError
+
+
+def backup_dir() -> Path:
+    """$DXL_BACKUP_DIR, else $XDG_STATE_HOME/dxlcli/backups (~/.local/state/dxlcli/backups)."""
+    explicit = os.environ.get("DXL_BACKUP_DIR")
+    if explicit:
+        return Path(explicit)
+    state = os.environ.get("XDG_STATE_HOME") or os.path.join(os.path.expanduser("~"), ".local", "state")
+    return Path(state) / "dxlcli" / "backups"
+
+
+def write_new_file(path: Path, text: str) -> Path:
+    """Create ``path`` with ``text``; refuse if it exists (O_EXCL: no race, no overwrite).
+
+    Raises:
+        InputError: it exists, or cannot be created.
+    """
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        fd = os.open(str(path), os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o644)
+    except FileExistsError:
+        raise InputError(f"{path} already exists; choose another path (backups are never overwritten)") from None
+    except OSError as error:
+        raise InputError(f"cannot create {path}: {error.strerror}") from None
+    with os.fdopen(fd, "w", encoding="utf-8") as handle:
+        handle.write(text)
+    return path
+
+
+def backup_path(servo_id: int, model: str, directory: Optional[Path] = None) -> Path:
+    stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%S%fZ")
+    return (directory or backup_dir()) / f"id{servo_id}-{model}-{stamp}.yaml"

@@ -1,0 +1,112 @@
+"""doctor: why is there no status packet? Checks the port, the adapter and the bus, and says what to do."""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from typing import Callable, Dict, List, Optional, Sequence
+
+from dxlcli.bus import Bus, latency_timer_ms
+from dxlcli.errors import CommunicationError, DxlError, PortError
+from dxlcli.ops.items import alert_report
+from dxlcli.ops.scan import broadcast_window
+from dxlcli.ops.session import Session
+from dxlcli.ops.targets import MAX_ID, X_SERIES_SCAN_ORDER, format_baud
+from dxlcli.protocol import protocol1
+
+OK, WARNING, PROBLEM = "ok", "warning", "problem"
+# Protocol 1.0 devices do not answer a broadcast ping, so they are pinged one by one:
+# the low IDs at the 1.0 factory rates (AX: 1 Mbps, MX/RX: 57600) keep the check short.
+PROTOCOL1_RATES = (57600, 1000000)
+PROTOCOL1_IDS = range(0, 11)
+PROTOCOL1_RETURN_DELAY_S = 0.0005
+
+
+@dataclass
+class Finding:
+    level: str
+    check: str
+    finding: str
+    next_step: Optional[str] = None
+
+
+def _duplicates(bus: Bus, listed: Sequence[int], ids: Sequence[int]) -> Dict[str, List[int]]:
+    """Unicast-ping each ID: corrupt answers are two servos talking at once; answers the broadcast missed were hidden."""
+    colliding, hidden = [], []
+    for servo_id in ids:
+        try:
+            reply = bus.probe(servo_id, retries=1)
+        except CommunicationError:
+            colliding.append(servo_id)
+            continue
+        if reply is not None and servo_id not in listed:
+            hidden.append(servo_id)
+    return {"colliding": colliding, "hidden": hidden}
+
+
+def diagnose(open_bus: Callable[[int], Bus], url: str, rates: Sequence[int] = X_SERIES_SCAN_ORDER, ids: Sequence[int] = range(MAX_ID + 1)) -> Dict[str, object]:
+    """Run every check on ``url``; return findings and the servos seen."""
+    findings: List[Finding] = []
+    try:
+        bus = open_bus(rates[0])
+    except PortError as error:
+        findings.append(Finding(PROBLEM, "port", str(error), "fix the port first: 'dxl ports' lists what is there"))
+        return {"port": url, "servos": [], "findings": [asdict(f) for f in findings]}
+    findings.append(Finding(OK, "port", f"{url} opens"))
+    latency = latency_timer_ms(url)
+    if latency is not None and latency > 1:
+        tty = url.rsplit("/", 1)[-1]
+        findings.append(Finding(WARNING, "latency", f"USB latency timer is {latency} ms: every reply waits that long",
+                                f"echo 1 | sudo tee /sys/bus/usb-serial/devices/{tty}/latency_timer"))
+    elif latency is not None:
+        findings.append(Finding(OK, "latency", f"USB latency timer is {latency} ms"))
+    servos: List[Dict[str, object]] = []
+    session = Session(bus)
+    protocol1_seen: List[str] = []
+    try:
+        for rate in rates:
+            bus.set_baud(rate)
+            answer = bus.broadcast_ping(broadcast_window(max(ids), rate, bus.latency_s))
+            for reply in answer.replies.values():
+                info = session.remember(reply)
+                servos.append({"id": reply.servo_id, "model": info.model, "model_number": reply.model_number, "firmware": reply.firmware, "baud": rate})
+            if answer.bad or answer.duplicates:
+                dup = _duplicates(bus, list(answer.replies), ids)
+                for servo_id in sorted(set(dup["colliding"] + answer.duplicates)):
+                    findings.append(Finding(PROBLEM, "duplicate ID", f"at {format_baud(rate)}, ID {servo_id} gets colliding replies: two servos share it",
+                                            f"connect one of them alone and give it a new ID: 'dxl set-id {servo_id} NEW'"))
+                for servo_id in dup["hidden"]:
+                    findings.append(Finding(PROBLEM, "duplicate ID", f"at {format_baud(rate)}, ID {servo_id} answers alone but not in the broadcast: a collision hid it",
+                                            "look for two servos with one ID: connect them one at a time and 'dxl ping'"))
+                if not dup["colliding"] and not dup["hidden"] and not answer.duplicates:
+                    findings.append(Finding(WARNING, "noise", f"at {format_baud(rate)}, {sum(len(b.raw) for b in answer.bad)} bytes formed no packet",
+                                            "check the cable and termination; a device at another rate or protocol can cause this"))
+            if rate in PROTOCOL1_RATES:
+                for servo_id in PROTOCOL1_IDS:
+                    window = bus.window(6, 6) + PROTOCOL1_RETURN_DELAY_S
+                    if protocol1.find_status_packets(bus.raw_exchange(protocol1.ping(servo_id), window)):
+                        protocol1_seen.append(f"ID {servo_id} at {format_baud(rate)}")
+        for entry in alert_report(session):
+            names = ", ".join(entry["errors"]) or "unknown"
+            findings.append(Finding(PROBLEM, "alert", f"ID {entry['id']} has its Alert bit set: {names}",
+                                    f"remove the cause (load, heat, supply voltage), then 'dxl reboot {entry['id']}'"))
+    except DxlError as error:
+        findings.append(Finding(PROBLEM, "port", f"the port failed during the checks: {error}", "check the adapter is still plugged in"))
+    if protocol1_seen:
+        findings.append(Finding(PROBLEM, "protocol", f"Protocol 1.0 device(s): {', '.join(protocol1_seen)}; dxlcli speaks Protocol 2.0",
+                                "switch the servo to Protocol 2.0 (its Protocol Type item, or ROBOTIS' DYNAMIXEL Wizard firmware recovery)"))
+    rates_used = sorted({s["baud"] for s in servos})
+    if len(rates_used) > 1:
+        counts = {r: sum(1 for s in servos if s["baud"] == r) for r in rates_used}
+        main = max(counts, key=lambda r: counts[r])
+        odd = [s for s in servos if s["baud"] != main]
+        listed = ", ".join(f"ID {s['id']} at {format_baud(s['baud'])}" for s in odd)
+        first = odd[0]
+        findings.append(Finding(WARNING, "baud rates", f"servos at more than one rate: most at {format_baud(main)}, but {listed}",
+                                f"move them to one rate, e.g. 'dxl --baud {first['baud']} set-baud {first['id']} {main}'"))
+    if not servos and not protocol1_seen:
+        findings.append(Finding(PROBLEM, "servos", f"nothing answered at {', '.join(format_baud(r) for r in rates)}",
+                                "check power (the U2D2 does not power servos: use a power hub), the connector (TTL 3-pin or RS-485 4-pin) and the cable"))
+    elif servos:
+        findings.append(Finding(OK, "servos", f"{len(servos)} servo(s) answer"))
+    bus.close()
+    return {"port": url, "servos": servos, "findings": [asdict(f) for f in findings]}

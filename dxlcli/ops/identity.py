@@ -1,0 +1,185 @@
+"""Changing who a servo is: set_id and set_baud, safe by construction.
+
+Each change is checked before it is made (the new ID free, the rate one the
+family has), made with torque off where EEPROM needs it, followed (the port
+moves with the servo) and verified (the servo answers as itself at its new
+ID or rate, and no longer at the old). When a reply is lost, the servo is
+looked for rather than the change blindly sent again. A servo is never left
+somewhere unknown without the message saying where it was last seen and
+how to get it back.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Dict, List, Optional, Sequence
+
+from dxlcli.bus import PingReply
+from dxlcli.errors import DxlError, InputError, NoReplyError, VerifyError
+from dxlcli.ops.scan import broadcast_window
+from dxlcli.ops.session import Session
+from dxlcli.ops.targets import MAX_ID, format_baud
+from dxlcli.protocol import builders
+from dxlcli.registry import ControlTable, from_bytes
+
+Note = Callable[[str], None]
+ADAPTER_SAFE_MAX = 4_500_000  # above this many USB adapters cannot follow (U2D2 tops out at 6 Mbps)
+
+
+def _torque_off(session: Session, servo_id: int, table: ControlTable, note: Note) -> bool:
+    """Turn torque off when on; True when it was on."""
+    torque = table.role("torque")
+    if torque is None:
+        return False
+    if not from_bytes(torque, session.bus.read(servo_id, torque.address, torque.size)):
+        return False
+    session.bus.write(servo_id, torque.address, b"\x00")
+    note(f"ID {servo_id}: torque was on; turned it off to change EEPROM")
+    return True
+
+
+def _torque_on(session: Session, servo_id: int, table: ControlTable, note: Note) -> None:
+    torque = table.role("torque")
+    if torque is not None:
+        session.bus.write(servo_id, torque.address, b"\x01")
+        note(f"ID {servo_id}: torque back on")
+
+
+def taken_ids(session: Session) -> Dict[int, PingReply]:
+    """Every ID answering a broadcast ping at the current rate."""
+    bus = session.bus
+    return dict(bus.broadcast_ping(broadcast_window(MAX_ID, bus.baud, bus.latency_s)).replies)
+
+
+def next_free_id(taken: Sequence[int], start: int = 1) -> int:
+    """The lowest ID from ``start`` that nobody answers to.
+
+    Raises:
+        InputError: every ID is taken.
+    """
+    for candidate in range(start, MAX_ID + 1):
+        if candidate not in taken:
+            return candidate
+    raise InputError("every ID from 1 to 252 is taken on this bus")
+
+
+def set_id(session: Session, old: int, new: Optional[int], *, assign_next: bool = False, note: Note = lambda text: None) -> Dict[str, Any]:
+    """Give servo ``old`` the ID ``new`` (or, with ``assign_next``, the lowest free one).
+
+    Raises:
+        InputError: NEW out of range, the same as OLD, or taken.
+        NoReplyError: OLD does not answer. VerifyError: the change did not take.
+    """
+    bus = session.bus
+    info = session.info(old)  # OLD must answer first
+    table = session.table(old)
+    if assign_next:
+        taken = taken_ids(session)
+        new = next_free_id(list(taken) + [old])
+    elif new is None:
+        raise InputError("give NEW, or --assign-next for the lowest free ID")
+    if not 0 <= new <= MAX_ID:
+        raise InputError(f"new ID {new} is out of range; use 0..252")
+    if new == old:
+        raise InputError(f"ID {old} already has that ID; nothing to change")
+    other = bus.probe(new, retries=1)
+    if other is not None:
+        holder = session.remember(other).model
+        raise InputError(f"ID {new} is taken on this bus ({holder} answered); choose another ID, or --assign-next")
+    torque_was_on = _torque_off(session, old, table, note)
+    id_item = table.role("id")
+    status = bus.exchange_any(builders.write(old, id_item.address, bytes((new,))), [new, old])
+    if status is not None and status.error_number:
+        from dxlcli.bus import raise_for_status
+
+        raise_for_status(status, builders.write(old, id_item.address, bytes((new,))))
+    # the reply may be lost: find out where the servo is, instead of sending again
+    reply = bus.probe(new, retries=2)
+    session.forget(old)
+    if reply is None:
+        still = bus.probe(old, retries=1)
+        if still is not None:
+            raise VerifyError(f"ID {old} did not take ID {new}: it still answers as {old} and {new} is silent; nothing changed, retry")
+        raise NoReplyError(
+            f"after writing ID {new} to ID {old}, neither {old} nor {new} answers at {bus.baud} bps on {bus.url}; "
+            "run 'dxl scan' to find it (it keeps its model and baud rate)"
+        )
+    if reply.model_number != info.model_number:
+        raise VerifyError(f"ID {new} answers as model {reply.model_number}, not {info.model_number}: another servo? run 'dxl scan'")
+    if bus.probe(old, retries=0) is not None:
+        raise VerifyError(f"ID {old} still answers after the change: two servos shared ID {old}; run 'dxl doctor'")
+    session.remember(reply)
+    if torque_was_on:
+        _torque_on(session, new, table, note)
+    return {"old_id": old, "new_id": new, "model": table.model, "model_number": info.model_number, "torque_was_on": torque_was_on, "verified": True}
+
+
+def baud_warnings(session: Session, servo_ids: Sequence[int], rate: int) -> List[str]:
+    """What to know before moving ``servo_ids`` to ``rate``."""
+    bus = session.bus
+    warnings = []
+    if rate > ADAPTER_SAFE_MAX:
+        warnings.append(f"{format_baud(rate)} is beyond what many USB adapters can do (the U2D2 reaches 6 Mbps); if the port cannot follow, the servo will seem lost")
+    others = sorted(i for i in taken_ids(session) if i not in servo_ids)
+    if others:
+        ids = ", ".join(map(str, others))
+        warnings.append(f"ID {ids} stay at {format_baud(bus.baud)}: after this, the bus runs at two rates and one port sees only one of them")
+    return warnings
+
+
+def _find_at_rates(session: Session, servo_id: int, rates: Sequence[int]) -> Optional[int]:
+    bus = session.bus
+    for rate in rates:
+        bus.set_baud(rate)
+        if bus.probe(servo_id, retries=1) is not None:
+            return rate
+    return None
+
+
+def set_baud(session: Session, servo_ids: Sequence[int], rate: int, *, note: Note = lambda text: None) -> List[Dict[str, Any]]:
+    """Move each servo (at the current rate) to ``rate`` bps; the port follows; each is verified there.
+
+    Raises:
+        InputError: a servo's family has no such rate.
+        NoReplyError: a servo does not answer before; or answers nowhere after (the message says where it was).
+    """
+    bus = session.bus
+    old_rate = bus.baud
+    plan = []
+    for servo_id in servo_ids:
+        table = session.table(servo_id)
+        plan.append((servo_id, table, table.baud_code(rate), session.info(servo_id).model_number))
+    if rate == old_rate:
+        raise InputError(f"the servos already run at {format_baud(rate)}; nothing to change")
+    torque: Dict[int, bool] = {}
+    for servo_id, table, code, _ in plan:
+        torque[servo_id] = _torque_off(session, servo_id, table, note)
+        baud_item = table.role("baud")
+        status = bus.exchange_any(builders.write(servo_id, baud_item.address, bytes((code,))), [servo_id])
+        if status is not None and status.error_number:
+            from dxlcli.bus import raise_for_status
+
+            raise_for_status(status, builders.write(servo_id, baud_item.address, bytes((code,))))
+    bus.set_baud(rate)
+    results = []
+    for servo_id, table, code, model_number in plan:
+        reply = bus.probe(servo_id, retries=2)
+        where = rate
+        if reply is None:
+            others = [r for r in sorted(table.baud_rates.values()) if r != rate]
+            others.sort(key=lambda r: (r != old_rate, r))  # the old rate first: the write may not have taken
+            where = _find_at_rates(session, servo_id, others)
+            bus.set_baud(rate)
+            if where is None:
+                raise NoReplyError(
+                    f"ID {servo_id} answers at no rate after the change (last seen at {format_baud(old_rate)}); "
+                    f"check power and wiring, then 'dxl scan --thorough'; 'dxl reset {servo_id} --keep id' brings it back to the factory rate"
+                )
+            if where == old_rate:
+                raise VerifyError(f"ID {servo_id} ignored the change: it still answers at {format_baud(old_rate)}; retry")
+            raise VerifyError(f"ID {servo_id} went to {format_baud(where)}, not {format_baud(rate)}: use --baud {where} to reach it")
+        if reply.model_number != model_number:
+            raise VerifyError(f"at {format_baud(rate)} ID {servo_id} answers as model {reply.model_number}, not {model_number}: another servo shares the ID")
+        if torque[servo_id]:
+            _torque_on(session, servo_id, table, note)
+        results.append({"id": servo_id, "model": table.model, "old_baud": old_rate, "baud": rate, "baud_code": code, "torque_was_on": torque[servo_id], "verified": True})
+    return results

@@ -1,0 +1,125 @@
+"""Factory reset (backup first, then find the servo again), reboot, clear multi-turn."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Sequence
+
+from dxlcli.errors import DeviceError, DxlError, InputError, NoReplyError
+from dxlcli.ops.backups import backup_path, write_new_file
+from dxlcli.ops.dump import dump_document, dump_servo, dump_yaml
+from dxlcli.ops.session import Session
+from dxlcli.ops.targets import format_baud
+from dxlcli.protocol import BROADCAST_ID
+
+KEEP_OPTIONS = {"none": 0xFF, "id": 0x01, "id-baud": 0x02}
+REBOOT_WAIT_S = 3.0  # firmware restarts in well under a second; give it room
+POLL_S = 0.02
+
+
+def backup_servo(session: Session, servo_id: int, path: Optional[Path] = None) -> Path:
+    """Dump ``servo_id`` to a new YAML file (restore reads it); return its path."""
+    dump = dump_servo(session, servo_id)
+    text = dump_yaml(dump_document([dump], str(session.bus.url), session.bus.baud))
+    return write_new_file(path or backup_path(servo_id, dump["model"]), text)
+
+
+def reset_target(session: Session, servo_id: int, keep: str) -> Dict[str, int]:
+    """Where the servo will answer after a reset with ``keep``: ID and rate."""
+    table = session.table(servo_id)
+    id_item, baud_item = table.role("id"), table.role("baud")
+    new_id = servo_id if keep in ("id", "id-baud") else (id_item.initial if id_item.initial is not None else 1)
+    if keep == "id-baud":
+        new_baud = session.bus.baud
+    else:
+        code = baud_item.initial if baud_item.initial is not None else 1
+        new_baud = table.baud_rates.get(code, 57600)
+    return {"id": new_id, "baud": new_baud}
+
+
+def reset_conflict(session: Session, servo_id: int, keep: str) -> Optional[str]:
+    """A warning when the reset would land the servo on an ID another servo holds at that rate."""
+    target = reset_target(session, servo_id, keep)
+    if target["id"] == servo_id and target["baud"] == session.bus.baud:
+        return None
+    bus = session.bus
+    old_baud = bus.baud
+    try:
+        bus.set_baud(target["baud"])
+        other = bus.probe(target["id"], retries=1)
+    finally:
+        bus.set_baud(old_baud)
+    if other is None:
+        return None
+    return (
+        f"ID {target['id']} at {format_baud(target['baud'])} is taken already: after the reset two servos share it; "
+        f"consider --keep id, or move the other one first"
+    )
+
+
+def _wait_for(session: Session, servo_id: int, seconds: float) -> Optional[float]:
+    """Seconds until ``servo_id`` answers a ping again, or None."""
+    bus = session.bus
+    start = time.monotonic()
+    while time.monotonic() - start < seconds:
+        if bus.probe(servo_id, retries=0) is not None:
+            return time.monotonic() - start
+        time.sleep(POLL_S)
+    return None
+
+
+def factory_reset(session: Session, servo_id: int, keep: str, backup: Path) -> Dict[str, Any]:
+    """Reset ``servo_id`` (a backup must already exist at ``backup``), then find it again.
+
+    Raises:
+        InputError: broadcast with keep none (firmware ignores it).
+        NoReplyError: the servo is not found where the reset sends it (the message says where to look).
+    """
+    if servo_id == BROADCAST_ID:
+        raise InputError("firmware ignores a broadcast factory reset of everything (ID 254 with option 0xFF); reset servos one at a time")
+    option = KEEP_OPTIONS[keep]
+    target = reset_target(session, servo_id, keep)
+    bus = session.bus
+    old_baud = bus.baud
+    bus.factory_reset(servo_id, option)
+    session.forget(servo_id)
+    bus.set_baud(target["baud"])
+    took = _wait_for(session, target["id"], REBOOT_WAIT_S)
+    if took is None:
+        raise NoReplyError(
+            f"after the reset ID {servo_id} does not answer as ID {target['id']} at {format_baud(target['baud'])}; "
+            f"it was at {format_baud(old_baud)}: run 'dxl scan' (backup: {backup})"
+        )
+    return {"id": servo_id, "option": option, "keep": keep, "new_id": target["id"], "baud": target["baud"], "backup": str(backup), "found_after_s": round(took, 3)}
+
+
+def reboot(session: Session, servo_ids: Sequence[int]) -> List[Dict[str, Any]]:
+    """Reboot each servo and time how long until it answers again."""
+    results = []
+    for servo_id in servo_ids:
+        session.info(servo_id)
+        started = time.monotonic()
+        session.bus.reboot(servo_id)
+        took = _wait_for(session, servo_id, REBOOT_WAIT_S)
+        if took is None:
+            raise NoReplyError(f"ID {servo_id} did not answer within {REBOOT_WAIT_S:.0f} s of the reboot; check power, then 'dxl ping {servo_id}'")
+        results.append({"id": servo_id, "answered_after_s": round(time.monotonic() - started, 3)})
+    return results
+
+
+def clear_multi_turn(session: Session, servo_id: int) -> Dict[str, Any]:
+    """Reset the multi-turn revolution count; explains Result Fail (the servo is moving)."""
+    session.info(servo_id)
+    try:
+        session.bus.clear_multi_turn(servo_id)
+    except DeviceError as error:
+        if error.error & 0x7F == 0x01:
+            raise DeviceError(
+                f"ID {servo_id} answered Result Fail: the multi-turn count can be cleared only at rest and the servo is moving; "
+                f"wait until 'dxl read {servo_id} Moving' is 0, or set Goal Position to Present Position, or turn torque off, then retry",
+                servo_id,
+                error.error,
+            ) from error
+        raise
+    return {"id": servo_id, "cleared": True}
