@@ -18,6 +18,12 @@ servos:
 
 
 @pytest.fixture(autouse=True)
+def backups_in_tmp(tmp_path, monkeypatch):
+    """Backups written by commands under test land in the test's folder, not the user's."""
+    monkeypatch.setenv("DXL_BACKUP_DIR", str(tmp_path / "backups"))
+
+
+@pytest.fixture(autouse=True)
 def fresh_simulator():
     """Every test starts with no in-process simulated bus (bus files are read again)."""
     from dxlcli.sim import world

@@ -253,7 +253,8 @@ class Bus:
         window_ms = self.window(len(wire), STATUS_OVERHEAD) * 1000
         tries = self.retries + 1
         if corrupt:
-            reasons = sorted({b.reason.split(":")[0] for b in corrupt})
+            names = {"garbage": "garbage", "bad_crc": "CRC bad", "bad_length": "impossible length", "truncated": "truncated"}
+            reasons = sorted({names.get(b.kind, b.kind) for b in corrupt})
             return BadReplyError(
                 f"corrupt reply from {who} at {self.baud} bps on {self.url} ({', '.join(reasons)}; {tries} tries); "
                 "check wiring and termination, or two servos sharing an ID (run 'dxl doctor')"

@@ -6,7 +6,7 @@ import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence
 
-from dxlcli.errors import DeviceError, DxlError, InputError, NoReplyError
+from dxlcli.errors import BadReplyError, DeviceError, InputError, NoReplyError
 from dxlcli.ops.backups import backup_path, write_new_file
 from dxlcli.ops.dump import dump_document, dump_servo, dump_yaml
 from dxlcli.ops.session import Session
@@ -85,7 +85,13 @@ def factory_reset(session: Session, servo_id: int, keep: str, backup: Path) -> D
     bus.factory_reset(servo_id, option)
     session.forget(servo_id)
     bus.set_baud(target["baud"])
-    took = _wait_for(session, target["id"], REBOOT_WAIT_S)
+    try:
+        took = _wait_for(session, target["id"], REBOOT_WAIT_S)
+    except BadReplyError as error:
+        raise BadReplyError(
+            f"after the reset ID {target['id']} at {format_baud(target['baud'])} answers with colliding replies: "
+            f"two servos now share ID {target['id']}; connect the reset one alone and 'dxl set-id {target['id']} NEW' (backup: {backup})"
+        ) from error
     if took is None:
         raise NoReplyError(
             f"after the reset ID {servo_id} does not answer as ID {target['id']} at {format_baud(target['baud'])}; "
