@@ -286,3 +286,30 @@ def doctor_report(report: Dict[str, Any]) -> None:
         click.echo(f"[{marks[f['level']]}] {f['check']}: {f['finding']}")
         if f.get("next_step"):
             click.echo(f"       next: {f['next_step']}")
+
+
+def plan_report(report: Dict[str, Any]) -> None:
+    words = {"unchanged": "unchanged", "changed": "changed, verified", "would_change": "would change",
+             "missing": "MISSING", "wrong_model": "WRONG MODEL", "failed": "FAILED", "skipped": "not touched"}
+    for servo in report["servos"]:
+        click.echo(f"ID {servo['id']} ({servo['model']}): {words.get(servo['status'], servo['status'])}")
+        for change in servo["changes"]:
+            mark = " ok" if change.get("verified") else ""
+            click.echo(f"    {change['item']}: {change['old']} -> {change['new']}{mark}")
+        if servo.get("error"):
+            click.echo(f"    {servo['error']}")
+    counts = ", ".join(f"{n} {status.replace('_', ' ')}" for status, n in report["counts"].items())
+    note(("dry run: " if report["dry_run"] else "") + counts)
+
+
+def diff_report(differences: Sequence[Dict[str, Any]], labels: Sequence[str]) -> None:
+    if not differences:
+        note(f"no differences between {labels[0]} and {labels[1]}")
+        return
+    for servo in differences:
+        if servo["only_in"]:
+            click.echo(f"ID {servo['id']}: only in {labels[0] if servo['only_in'] == 'a' else labels[1]}")
+            continue
+        click.echo(f"ID {servo['id']}:")
+        for item in servo["items"]:
+            click.echo(f"    {item['item']}: {item['a']} -> {item['b']}")

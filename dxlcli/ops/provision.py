@@ -1,0 +1,184 @@
+"""apply: plan -> locate -> diff -> write -> verify, in a safe order, idempotently.
+
+1. Every planned servo is found (at the plan's rate, then the search rates)
+   and its model checked, before anything is written: a missing or wrong
+   servo stops the run untouched (unless ``keep_going``).
+2. Per servo: read the planned items, diff. A dry run stops here.
+3. Torque off where an EEPROM item changes; write EEPROM items, then RAM
+   items; read each back; torque restored; the baud rate last, the port
+   following (set_baud verifies it).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+from typing import Any, Callable, Dict, List, Optional
+
+from dxlcli.errors import DeviceError, DxlError, NoReplyError, VerifyError
+from dxlcli.ops.identity import set_baud, set_id
+from dxlcli.ops.plan import Plan, PlannedServo
+from dxlcli.ops.session import Session
+from dxlcli.ops.targets import format_baud
+from dxlcli.registry import from_bytes, to_bytes
+
+Note = Callable[[str], None]
+
+
+@dataclass
+class ServoReport:
+    servo_id: int
+    model: str
+    status: str = "pending"  # unchanged | changed | would_change | missing | wrong_model | failed
+    baud_found: Optional[int] = None
+    changes: List[Dict[str, Any]] = field(default_factory=list)
+    error: Optional[str] = None
+
+    def to_json(self) -> Dict[str, Any]:
+        return {"id": self.servo_id, "model": self.model, "status": self.status, "baud_found": self.baud_found, "changes": self.changes, "error": self.error}
+
+
+def _locate(session: Session, planned: PlannedServo, rates: List[int]) -> ServoReport:
+    report = ServoReport(planned.servo_id, planned.table.model)
+    bus = session.bus
+    for rate in rates:
+        bus.set_baud(rate)
+        reply = bus.probe(planned.servo_id, retries=1)
+        if reply is None:
+            continue
+        session.remember(reply)
+        report.baud_found = rate
+        if reply.model_number != planned.table.number:
+            found = session.info(planned.servo_id).model
+            report.status, report.error = "wrong_model", f"ID {planned.servo_id} is {found} (model {reply.model_number}), the plan says {planned.table.model}"
+        return report
+    report.status = "missing"
+    report.error = f"ID {planned.servo_id} ({planned.table.model}) does not answer at {', '.join(format_baud(r) for r in rates)}"
+    return report
+
+
+def _diff(session: Session, planned: PlannedServo, report: ServoReport, target_baud: int) -> None:
+    bus = session.bus
+    bus.set_baud(report.baud_found)
+    for entry in planned.items:
+        item = entry.item
+        current = from_bytes(item, bus.read(planned.servo_id, item.address, item.size)) if item.readable else None
+        if current != entry.value:
+            report.changes.append({"item": item.name, "old": current, "new": entry.value, "area": item.area, "verified": None})
+    if report.baud_found != target_baud:
+        report.changes.append({"item": "Baud Rate", "old": report.baud_found, "new": target_baud, "area": "EEPROM", "verified": None})
+
+
+def _write(session: Session, planned: PlannedServo, report: ServoReport, target_baud: int, note: Note) -> None:
+    bus = session.bus
+    servo_id, table = planned.servo_id, planned.table
+    bus.set_baud(report.baud_found)
+    by_name = {p.item.name: p for p in planned.items}
+    item_changes = [c for c in report.changes if c["item"] in by_name]
+    torque = table.role("torque")
+    plan_sets_torque = torque is not None and torque.name in by_name
+    torque_on = False
+    if torque is not None and any(c["area"] == "EEPROM" for c in item_changes):
+        torque_on = bool(from_bytes(torque, bus.read(servo_id, torque.address, torque.size)))
+        if torque_on:
+            bus.write(servo_id, torque.address, b"\x00")
+            note(f"ID {servo_id}: torque off to change EEPROM")
+    ordered = sorted(item_changes, key=lambda c: (c["area"] != "EEPROM", c["item"] == (torque.name if torque else None), by_name[c["item"]].item.address))
+    try:
+        for change in ordered:
+            entry = by_name[change["item"]]
+            bus.write(servo_id, entry.item.address, to_bytes(entry.item, entry.value))
+            back = from_bytes(entry.item, bus.read(servo_id, entry.item.address, entry.item.size)) if entry.item.readable else entry.value
+            change["verified"] = back == entry.value
+            if back != entry.value:
+                raise VerifyError(f"ID {servo_id}: wrote {entry.item.name} = {entry.value} but it reads back {back}")
+    finally:
+        if torque_on and not plan_sets_torque:
+            bus.write(servo_id, torque.address, b"\x01")
+            note(f"ID {servo_id}: torque back on")
+    if report.baud_found != target_baud:
+        set_baud(session, [servo_id], target_baud, note=note)
+        report.changes[-1]["verified"] = True
+        report.baud_found = target_baud
+
+
+def apply_plan(session: Session, plan: Plan, *, dry_run: bool = False, keep_going: bool = False, note: Note = lambda text: None) -> Dict[str, Any]:
+    """Make the bus look like ``plan``; a report per servo. Second runs change nothing."""
+    rates = [plan.baud] + [r for r in plan.search if r != plan.baud]
+    reports = [_locate(session, planned, rates) for planned in plan.servos]
+    blocked = [r for r in reports if r.status in ("missing", "wrong_model")]
+    stopped = bool(blocked) and not keep_going
+    for planned, report in zip(plan.servos, reports):
+        if report.status != "pending" or stopped:
+            if report.status == "pending":
+                report.status = "skipped"
+                report.error = "not touched: another servo of the plan is missing or of the wrong model (use --continue)"
+            continue
+        try:
+            _diff(session, planned, report, plan.baud)
+            if not report.changes:
+                report.status = "unchanged"
+            elif dry_run:
+                report.status = "would_change"
+            else:
+                _write(session, planned, report, plan.baud, note)
+                report.status = "changed"
+        except DxlError as error:
+            report.status, report.error = "failed", str(error)
+    session.bus.set_baud(plan.baud)
+    counts: Dict[str, int] = {}
+    for report in reports:
+        counts[report.status] = counts.get(report.status, 0) + 1
+    return {"plan": plan.path, "dry_run": dry_run, "baud": plan.baud, "servos": [r.to_json() for r in reports], "counts": counts}
+
+
+def apply_new(
+    session: Session,
+    plan: Plan,
+    *,
+    wait_s: float = 300.0,
+    poll_s: float = 0.5,
+    next_servo: Callable[[int, int], bool] = lambda index, servo_id: True,
+    note: Note = lambda text: None,
+) -> List[Dict[str, Any]]:
+    """Factory-fresh servos, one at a time: wait for one at the plan's ``from`` ID and rate,
+    give it the next planned ID and its settings, verify, then ask for the next.
+
+    ``next_servo(index, planned_id)`` runs before each wait (a prompt, or a test
+    plugging a servo in); returning False ends the flow early.
+
+    Raises:
+        NoReplyError: no fresh servo appeared within ``wait_s``.
+    """
+    bus = session.bus
+    fresh_id, fresh_baud = plan.new_from["id"], plan.new_from["baud"]
+    done: List[Dict[str, Any]] = []
+    for index, planned_id in enumerate(plan.new_assign):
+        if not next_servo(index, planned_id):
+            break
+        planned = plan.servo(planned_id)
+        bus.set_baud(fresh_baud)
+        note(f"waiting for a factory-fresh servo (ID {fresh_id} at {format_baud(fresh_baud)}) to become ID {planned_id} ...")
+        deadline = time.monotonic() + wait_s
+        reply = None
+        while reply is None:
+            reply = bus.probe(fresh_id, retries=0)
+            if reply is None:
+                if time.monotonic() >= deadline:
+                    raise NoReplyError(f"no servo appeared as ID {fresh_id} at {format_baud(fresh_baud)} within {wait_s:.0f} s; {len(done)} of {len(plan.new_assign)} provisioned")
+                time.sleep(poll_s)
+        if reply.model_number != planned.table.number:
+            found = session.remember(reply).model
+            raise DeviceError(f"the new servo is {found} (model {reply.model_number}); the plan wants {planned.table.model} for ID {planned_id}; nothing was changed")
+        session.remember(reply)
+        if planned_id != fresh_id:
+            set_id(session, fresh_id, planned_id, note=note)
+        report = ServoReport(planned_id, planned.table.model, baud_found=fresh_baud)
+        _diff(session, planned, report, plan.baud)
+        _write(session, planned, report, plan.baud, note)
+        report.status = "changed" if report.changes else "unchanged"
+        entry = report.to_json()
+        entry["from_id"] = fresh_id
+        done.append(entry)
+        note(f"ID {planned_id} ({planned.table.model}) provisioned and verified")
+    return done

@@ -1,0 +1,151 @@
+"""restore a dump onto a servo, and diff two dumps (or a dump and the live bus)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Callable, Dict, List, Optional
+
+from dxlcli.errors import DeviceError, InputError, VerifyError
+from dxlcli.ops.dump import dump_servo
+from dxlcli.ops.identity import set_baud
+from dxlcli.ops.session import Session
+from dxlcli.ops.yamlfile import load_with_lines, read_text
+from dxlcli.registry import ControlTable, from_bytes, get_registry, to_bytes
+
+Note = Callable[[str], None]
+# RAM items that make the servo move or hold: never written from a backup
+MOTION_ROLES = ("torque", "goal_position")
+MOTION_NAMES = ("Goal Velocity", "Goal Current", "Goal PWM", "LED", "Torque Enable", "Goal Position")
+
+
+def load_dump(path: Path) -> Dict[str, Any]:
+    """A dump document (from `dxl dump --format yaml|json`).
+
+    Raises:
+        InputError: not a dump, with what is wrong.
+    """
+    text = read_text(path, "dump")
+    data, _ = load_with_lines(text, str(path))
+    if not isinstance(data, dict) or data.get("dxlcli_dump") != 1 or not isinstance(data.get("servos"), list):
+        raise InputError(f"{path} is not a dxl dump (expected 'dxlcli_dump: 1' and a 'servos' list); make one with 'dxl dump ID --format yaml'")
+    for index, servo in enumerate(data["servos"]):
+        if not isinstance(servo, dict) or not isinstance(servo.get("id"), int) or not isinstance(servo.get("items"), dict):
+            raise InputError(f"{path}: servos[{index}] needs 'id', 'model_number' and 'items'")
+        items = servo["items"]
+        if items and isinstance(next(iter(items.values())), dict):  # JSON dumps list full records
+            servo["items"] = {name: record.get("value") for name, record in items.items()}
+    return data
+
+
+def _json_items(servo: Dict[str, Any]) -> Dict[str, Any]:
+    items = servo["items"]
+    if isinstance(items, list):
+        return {r["name"]: r["value"] for r in items}
+    return items
+
+
+def restore_servo(session: Session, saved: Dict[str, Any], *, servo_id: Optional[int] = None, with_ram: bool = False, note: Note = lambda text: None) -> Dict[str, Any]:
+    """Write back the writable items of ``saved`` that differ on the servo, verify each.
+
+    EEPROM items by default (with ``with_ram``, RAM settings too, never goals
+    or torque). Torque goes off for EEPROM writes and comes back. A different
+    Baud Rate is restored last, with the port following.
+
+    Raises:
+        DeviceError: the servo is another model. VerifyError: a value did not stick.
+    """
+    target = saved["id"] if servo_id is None else servo_id
+    info = session.info(target)
+    table = session.table(target)
+    if saved.get("model_number") is not None and info.model_number != saved["model_number"]:
+        raise DeviceError(f"ID {target} is {info.model} (model {info.model_number}); the dump is of model {saved['model_number']} ({saved.get('model')}); nothing was written")
+    items = _json_items(saved)
+    bus = session.bus
+    baud_item, id_item, torque = table.role("baud"), table.role("id"), table.role("torque")
+    changes: List[Dict[str, Any]] = []
+    wanted_baud: Optional[int] = None
+    for name, value in items.items():
+        item = table.find(name)
+        if item is None or not item.writable or not item.readable or value is None:
+            continue
+        if item is id_item:
+            continue  # the ID is where the servo is (or --id): never moved by a restore
+        if item is baud_item:
+            rate = table.baud_rates.get(int(value))
+            if rate and rate != bus.baud:
+                wanted_baud = rate
+            continue
+        if not item.eeprom and (not with_ram or item.name in MOTION_NAMES):
+            continue
+        current = from_bytes(item, bus.read(target, item.address, item.size))
+        if current != value:
+            changes.append({"item": item.name, "old": current, "new": int(value), "area": item.area, "verified": None, "_item": item})
+    torque_on = False
+    if torque is not None and any(c["area"] == "EEPROM" for c in changes):
+        torque_on = bool(from_bytes(torque, bus.read(target, torque.address, torque.size)))
+        if torque_on:
+            bus.write(target, torque.address, b"\x00")
+            note(f"ID {target}: torque off to restore EEPROM")
+    try:
+        for change in changes:
+            item = change.pop("_item")
+            bus.write(target, item.address, to_bytes(item, change["new"]))
+            back = from_bytes(item, bus.read(target, item.address, item.size))
+            change["verified"] = back == change["new"]
+            if back != change["new"]:
+                raise VerifyError(f"ID {target}: restored {item.name} = {change['new']} but it reads back {back}")
+    finally:
+        if torque_on:
+            bus.write(target, torque.address, b"\x01")
+    if wanted_baud is not None:
+        old = bus.baud
+        set_baud(session, [target], wanted_baud, note=note)
+        changes.append({"item": baud_item.name, "old": old, "new": wanted_baud, "area": "EEPROM", "verified": True})
+    return {"id": target, "model": table.model, "changes": changes, "status": "changed" if changes else "unchanged"}
+
+
+def diff_items(a: Dict[str, Any], b: Dict[str, Any]) -> List[Dict[str, Any]]:
+    """Items whose values differ between two servos' item maps (present in either)."""
+    out = []
+    for name in list(a) + [n for n in b if n not in a]:
+        if a.get(name) != b.get(name):
+            out.append({"item": name, "a": a.get(name), "b": b.get(name)})
+    return out
+
+
+def diff_documents(first: Dict[str, Any], second: Dict[str, Any]) -> List[Dict[str, Any]]:
+    """Per servo ID: the differing items (servos present in one document only are listed too)."""
+    by_id_a = {s["id"]: s for s in first["servos"]}
+    by_id_b = {s["id"]: s for s in second["servos"]}
+    out = []
+    for servo_id in sorted(set(by_id_a) | set(by_id_b)):
+        a, b = by_id_a.get(servo_id), by_id_b.get(servo_id)
+        if a is None or b is None:
+            out.append({"id": servo_id, "only_in": "a" if b is None else "b", "items": []})
+            continue
+        items = diff_items(_json_items(a), _json_items(b))
+        if items:
+            out.append({"id": servo_id, "only_in": None, "items": items})
+    return out
+
+
+def live_document(session: Session, ids: List[int]) -> Dict[str, Any]:
+    """The bus as a dump document (for ``diff --bus``)."""
+    servos = []
+    for servo_id in ids:
+        dump = dump_servo(session, servo_id)
+        servos.append({"id": servo_id, "model": dump["model"], "model_number": dump["model_number"], "items": {r["name"]: r["value"] for r in dump["items"]}})
+    return {"dxlcli_dump": 1, "servos": servos}
+
+
+# Items that change by themselves: a live diff ignores them
+LIVE_NOISE = ("Present", "Realtime Tick", "Moving", "Velocity Trajectory", "Position Trajectory")
+
+
+def without_live_noise(diffs: List[Dict[str, Any]]) -> List[Dict[str, Any]]:
+    out = []
+    for servo in diffs:
+        items = [i for i in servo["items"] if not i["item"].startswith(LIVE_NOISE)]
+        if items or servo["only_in"]:
+            out.append(dict(servo, items=items))
+    return out

@@ -1,0 +1,86 @@
+"""Reading user YAML (plans, dumps) safely, keeping line numbers for error messages.
+
+Only the safe subset (``yaml.SafeLoader``: no tags, no objects), files bounded
+in size. ``load_with_lines`` returns plain data plus a map from a key path
+(``("servos", 2, "items", "Goal Position")``) to its 1-based line.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Dict, Tuple
+
+from dxlcli.errors import InputError
+
+MAX_FILE_BYTES = 1 << 20
+
+Lines = Dict[Tuple[Any, ...], int]
+
+
+def read_text(path: Path, what: str) -> str:
+    """The text of a user file, bounded in size.
+
+    Raises:
+        InputError: missing, unreadable, too large or not UTF-8.
+    """
+    try:
+        size = path.stat().st_size
+        if size > MAX_FILE_BYTES:
+            raise InputError(f"{what} {path}: {size} bytes is more than the {MAX_FILE_BYTES} allowed")
+        return path.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise InputError(f"{what} {path} does not exist") from None
+    except UnicodeDecodeError:
+        raise InputError(f"{what} {path} is not UTF-8 text") from None
+    except OSError as error:
+        raise InputError(f"cannot read {what} {path}: {error.strerror}") from None
+
+
+def load_with_lines(text: str, name: str) -> Tuple[Any, Lines]:
+    """Parse YAML text into data and the line of every key and item.
+
+    Raises:
+        InputError: not valid YAML, with its line.
+    """
+    import yaml
+
+    try:
+        node = yaml.compose(text, Loader=yaml.SafeLoader)
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f" line {mark.line + 1}" if mark is not None else ""
+        problem = getattr(error, "problem", None) or str(error).splitlines()[0]
+        raise InputError(f"{name}:{where}: not valid YAML: {problem}") from None
+    lines: Lines = {}
+    if node is None:
+        return None, lines
+    constructor = yaml.SafeLoader("")
+
+    def walk(current: Any, path: Tuple[Any, ...]) -> Any:
+        lines[path] = current.start_mark.line + 1
+        if isinstance(current, yaml.MappingNode):
+            out = {}
+            for key_node, value_node in current.value:
+                key = constructor.construct_object(key_node, deep=True)
+                if isinstance(key, (list, dict)):
+                    raise InputError(f"{name}: line {key_node.start_mark.line + 1}: a key must be a plain value")
+                if key in out:
+                    raise InputError(f"{name}: line {key_node.start_mark.line + 1}: {key!r} appears twice")
+                out[key] = walk(value_node, path + (key,))
+                lines[path + (key,)] = key_node.start_mark.line + 1  # errors point at the key
+            return out
+        if isinstance(current, yaml.SequenceNode):
+            return [walk(child, path + (i,)) for i, child in enumerate(current.value)]
+        return constructor.construct_object(current, deep=True)
+
+    try:
+        return walk(node, ()), lines
+    except yaml.YAMLError as error:
+        raise InputError(f"{name}: not valid YAML: {str(error).splitlines()[0]}") from None
+
+
+def line_of(lines: Lines, path: Tuple[Any, ...]) -> int:
+    """The line of ``path``, or of its nearest parent that has one."""
+    while path and path not in lines:
+        path = path[:-1]
+    return lines.get(path, 1)
