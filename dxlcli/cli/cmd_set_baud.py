@@ -28,7 +28,7 @@ def set_baud(target: str, rate: int) -> None:
     """
     from dxlcli.cli import render
     from dxlcli.errors import NoReplyError
-    from dxlcli.ops.identity import baud_warnings, set_baud as change_baud, taken_ids
+    from dxlcli.ops.identity import baud_warnings, check_rate, set_baud as change_baud, taken_ids
     from dxlcli.ops.targets import format_baud, parse_id
 
     settings = app()
@@ -43,6 +43,7 @@ def set_baud(target: str, rate: int) -> None:
     else:
         ids = [parse_id(target)]
         session.info(ids[0])
+    check_rate(session, ids, rate)
     warnings = baud_warnings(session, ids, rate)
     for warning in warnings:
         settings.note(f"warning: {warning}")

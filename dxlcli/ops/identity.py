@@ -122,8 +122,21 @@ def baud_warnings(session: Session, servo_ids: Sequence[int], rate: int) -> List
     others = sorted(i for i in taken_ids(session) if i not in servo_ids)
     if others:
         ids = ", ".join(map(str, others))
-        warnings.append(f"ID {ids} stay at {format_baud(bus.baud)}: after this, the bus runs at two rates and one port sees only one of them")
+        who = f"ID {ids} stays" if len(others) == 1 else f"IDs {ids} stay"
+        warnings.append(f"{who} at {format_baud(bus.baud)}: after this, the bus runs at two rates and one port sees only one of them")
     return warnings
+
+
+def check_rate(session: Session, servo_ids: Sequence[int], rate: int) -> None:
+    """Refuse a rate a servo's family lacks, or the rate it already runs at, before any warning or write.
+
+    Raises:
+        InputError: with the rates the family has.
+    """
+    for servo_id in servo_ids:
+        session.table(servo_id).baud_code(rate)
+    if rate == session.bus.baud:
+        raise InputError(f"the servos already run at {format_baud(rate)}; nothing to change")
 
 
 def _find_at_rates(session: Session, servo_id: int, rates: Sequence[int]) -> Optional[int]:
@@ -144,12 +157,11 @@ def set_baud(session: Session, servo_ids: Sequence[int], rate: int, *, note: Not
     """
     bus = session.bus
     old_rate = bus.baud
+    check_rate(session, servo_ids, rate)
     plan = []
     for servo_id in servo_ids:
         table = session.table(servo_id)
         plan.append((servo_id, table, table.baud_code(rate), session.info(servo_id).model_number))
-    if rate == old_rate:
-        raise InputError(f"the servos already run at {format_baud(rate)}; nothing to change")
     torque: Dict[int, bool] = {}
     for servo_id, table, code, _ in plan:
         torque[servo_id] = _torque_off(session, servo_id, table, note)

@@ -76,7 +76,7 @@ def test_set_baud_follows_and_verifies(dxl, bench):
 def test_set_baud_warns_when_the_bus_splits(dxl):
     result = dxl("set-baud", "1", "1M", input="n\n")
     assert result.exit_code == 1
-    assert "ID 2 stay at 57600 bps" in stderr_of(result)
+    assert "warning: ID 2 stays at 57600 bps" in stderr_of(result)
     assert dxl.json("ping", "1")[0]["id"] == 1  # declined: still at 57600
 
 
@@ -91,7 +91,7 @@ def test_set_baud_warns_about_adapter_rates(tmp_path, dxl):
 def test_set_baud_refuses_a_rate_the_family_lacks(dxl):
     result = dxl("set-baud", "1", "10.5M", "--yes")
     assert result.exit_code == 2
-    assert "XM430-W350 cannot run at 10500000 bps; it supports 9600, 57600" in stderr_of(result)
+    assert stderr_of(result).strip() == "Error: XM430-W350 cannot run at 10500000 bps; it supports 9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000"
 
 
 def test_set_baud_all(dxl):

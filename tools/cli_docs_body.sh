@@ -1,0 +1,152 @@
+cat <<'EOF'
+# Bench commands
+
+Every example on this page is real output (regenerate: `bash tools/make_cli_docs.sh`),
+run against a simulated bench with `export DXL_PORT=sim://bench.yaml`:
+
+```yaml
+servos:
+  - {id: 1, model: XM430-W350, baud: 57600, values: {Torque Enable: 1}}   # torque on at power-up
+  - {id: 2, model: XL430-W250, baud: 57600}
+  - {id: 3, model: XM430-W350, baud: 1000000}
+```
+
+On real hardware use `--port /dev/ttyUSB0` (or `COM3`, `socket://host:port`,
+`rfc2217://host:port`). A `sim://FILE` bus keeps EEPROM between commands but,
+like a servo power-cycled between commands, not RAM (torque, goals, gains);
+`dxl sim serve` keeps one powered bench for a whole session.
+
+## Conventions
+
+| option | env | meaning |
+|---|---|---|
+| `-p, --port PORT` | `DXL_PORT` | serial port or URL; with none and exactly one likely adapter plugged in (U2D2 is FTDI 0403:6014), that one is used and named; with several, they are listed |
+| `-b, --baud RATE` | `DXL_BAUD` | 57600 (default), `1M`, `1000000`, `4.5M`, `10.5M` ... |
+| `--timeout MS` | | wait this long for each reply instead of the computed time |
+| `--retries N` | | retries on timeout or corrupt reply (default 2; never on an error status) |
+| `--json` | | one JSON document on stdout (NDJSON for `read --watch`) |
+| `-q, --quiet` | | no notes or progress on stderr |
+| `-v, --verbose` | | every frame sent (`>`) and received (`<`) on stderr, hex and decoded |
+| `-y, --yes` | | commands that ask: do not ask |
+
+Options may come before the command (`dxl --port X scan`) or after it
+(`dxl scan --port X`); the later wins. Results go to stdout (a table for
+people, plain text when not a terminal, no colour with `NO_COLOR`); notes,
+warnings and errors go to stderr.
+
+**Timeouts are computed, not fixed**: the wire time of the request and the
+expected replies at the current rate (10 bits a byte), plus the servos'
+return delay (500 us each, the X-series default), plus the adapter's latency,
+plus 3 ms. On Linux the USB latency timer is read from
+`/sys/bus/usb-serial/devices/<tty>/latency_timer`; when it is above 1 ms
+dxlcli says once how to lower it (`echo 1 | sudo tee ...`), which speeds
+every command up. Reads ask the port for exactly the bytes that complete the
+packet in progress: no busy waiting.
+
+### Exit codes
+
+| code | meaning |
+|---|---|
+| 0 | success |
+| 1 | a servo answered with an error, a verification failed, a frame was bad, a dry run found changes, or a confirmation was declined |
+| 2 | usage or input error: bad argument, unknown item (with a suggestion), value out of range, bad plan/dump/hex |
+| 3 | no reply, or only corrupt replies, after the retries |
+| 4 | the port cannot be opened (missing, busy, permission: on Linux the dialout hint) or cannot take the rate |
+| 70 | internal error (a bug): rerun with `--debug` and report it |
+
+## dxl ports
+Serial ports with description, VID:PID, serial number and latency timer;
+likely DYNAMIXEL adapters are marked. (The machine these docs were made on has none.)
+EOF
+run dxl ports --json
+cat <<'EOF'
+## dxl scan
+One broadcast ping per baud rate (every servo answers in turn), all X-series
+rates (57600 first, then 1M, 115200, 2M, 3M, 4M, 4.5M, 9600) and IDs 0..252
+by default. Each rate is listened to long enough for the slowest reply
+spacing firmware is known to use (see [performance.md](performance.md)); the
+window ends early once every ID asked for has answered. Results stream as
+they come; a progress bar runs on stderr on a terminal.
+
+Options: `--baud 57600,1M` or `all`, `--ids 1-20,30`, `--fast` (stop
+listening as soon as the line goes quiet: assumes replies back to back),
+`--thorough` (also ping every ID one by one: finds servos a collision hid),
+`--port` several times for several buses. Exit status 3 when nothing answers.
+EOF
+run dxl scan --baud 57600,1M --ids 0-10
+run dxl scan --baud 57600,1M --ids 0-10 --json
+run dxl scan --baud 115200 --ids 1-5
+cat <<'EOF'
+When bytes arrive at a rate that form no packet (two servos sharing an ID,
+noise), the scan warns that it is unsure and suggests `--thorough` or `dxl doctor`.
+
+## dxl ping ID...
+EOF
+run dxl ping 1 2
+run dxl ping 1-2 --json
+run dxl ping 7
+cat <<'EOF'
+## dxl read ID[,ID...] ITEM...
+Items by name in any spelling (`"Present Position"`, `present_position`,
+`PresentPosition`) or as `ADDRESS:SIZE`; the model comes from one ping per
+run. Several items on one servo: one Read of the range covering them.
+Several IDs: one Sync Read (`--fast`: Fast Sync Read), or a Bulk Read when
+their models differ. `--units` adds the value in its unit; coded values get
+their meaning (baud code as a rate, operating mode by name, hardware error
+bits by name, torque on/off). `--watch [SECONDS]` repeats until Ctrl-C
+(`--count N` stops after N samples; with `--json`, one NDJSON line per sample).
+A servo whose status carries the Alert bit gets a warning naming its
+Hardware Error Status bits.
+EOF
+run dxl read 1 '"Present Position"' present_temperature '"Baud Rate"' '"Operating Mode"' '"Torque Enable"' --units
+run dxl read 1,2 present_position --json
+run dxl read 1 Goal_Positon
+run dxl read 1 132:4 --watch 0.1 --count 2
+cat <<'EOF'
+## dxl write ID[,ID...] ITEM VALUE [ITEM VALUE...]
+Values are raw (`2048`, `-100`, `0x800`) or in the item's unit (`90deg`,
+`30rpm`, `100mA`). Range, access and size are checked against the control
+table before anything is sent. Several IDs: one Sync Write. `--reg` holds
+the values until `dxl action`. EEPROM items while torque is on are refused
+with the reason, or with `--torque-off` torque goes off, the write happens
+and torque comes back. `--verify` (default for EEPROM items and sync writes)
+reads each value back. ID and Baud Rate are refused here: `set-id` and
+`set-baud` follow the servo and verify.
+EOF
+run dxl write 1 '"Goal Position"' 90deg --units
+run dxl write 1 '"Return Delay Time"' 0
+run dxl write 1 '"Return Delay Time"' 0 --torque-off
+run dxl write 1 '"Present Position"' 0
+run dxl write 1 '"Goal Position"' 30rpm
+run dxl write 1 '"Goal Position"' 5000
+run dxl write 1,2 '"Profile Velocity"' 30rpm --json
+cat <<'EOF'
+## dxl torque ID[,ID...] on|off, dxl action [ID]
+EOF
+run dxl torque 2 on
+run dxl write 2 goal_position 1000 --reg
+run dxl action 2
+cat <<'EOF'
+(Each command above is a new process, so on `sim://FILE` the Reg Write held
+in RAM is gone by the time `action` runs: the servo answers Instruction
+Error, as a real one would after a power cycle.)
+
+## dxl dump ID|all
+The whole control table in as few reads as possible (two on an X-series
+servo), every item named and decoded; `*` marks items that differ from their
+initial value. `--area eeprom|ram`, `--format table|yaml|json`. The YAML is
+what `dxl restore` reads; `dump all` takes every servo a broadcast ping finds.
+EOF
+run "dxl dump 1 --area eeprom"
+run "dxl dump 2 --format yaml | head -20"
+cat <<'EOF'
+## Shell completion
+`completions/dxl.bash`, `dxl.zsh`, `dxl.fish` are generated from click (a
+test keeps them in sync): commands, options, model names, item names (of the
+`--model` given, else the X430 table) and ports (`serial.tools.list_ports`
+plus `sim://`) complete on TAB. See the README for installing them.
+
+More: [configure.md](configure.md) (set-id, set-baud, reset, reboot, clear,
+doctor), [provisioning.md](provisioning.md) (apply, restore, diff),
+[frames.md](frames.md), [errors.md](errors.md).
+EOF

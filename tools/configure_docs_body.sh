@@ -1,0 +1,94 @@
+cat <<'EOF'
+# Configuring servos: IDs, baud rates, resets
+
+The commands that change who a servo is are the ones that lose servos on
+real benches: a baud change nobody can find again, two servos with one ID, a
+factory reset that wipes a calibration. In dxlcli each is checked before,
+followed during and verified after. Examples are real output against the
+simulated bench of [cli.md](cli.md) (`export DXL_PORT=sim://bench.yaml`).
+
+## Unbox a servo and put it on the bus
+
+A new X-series servo is ID 1 at 57600 bps. Connect **one new servo at a
+time** (two servos with ID 1 answer together and garble each other):
+
+1. Find it: `dxl scan --baud 57600 --ids 1` (or plain `dxl scan`).
+2. Give it its ID: `dxl set-id 1 5`. The new ID is refused if another servo
+   answers to it.
+3. Set its rate: `dxl set-baud 5 1M`. The port follows and the servo is
+   pinged at the new rate; from now on use `--baud 1M`.
+4. Check: `dxl --baud 1M dump 5`.
+5. Connect the next one and repeat; or let a plan do it
+   ([provisioning.md](provisioning.md), `dxl apply plan.yaml --new`).
+
+## dxl set-id OLD NEW
+Refuses NEW outside 0..252 or already answering; turns torque off when it
+is on (ID is in EEPROM) and says so, and back on after; writes; then NEW must
+answer with the same model number and OLD must be silent. If the reply to
+the write is lost, the servo is looked for (at NEW, then OLD) rather than
+the write sent again. `--assign-next` picks the lowest free ID from 1. Asks
+first unless `--yes`.
+EOF
+run dxl set-id 1 7 --yes
+run dxl set-id 7 2 --yes
+run dxl set-id 7 300 --yes
+run "echo n | dxl set-id 7 8"
+run dxl set-id 7 --assign-next --yes --json
+cat <<'EOF'
+## dxl set-baud ID|all RATE
+Writes the family's code for RATE (refused when the family has no such
+rate), switches the port, pings there. When the servo is not at RATE, it is
+looked for at the other rates of its family (the old one first) and the
+message says where it went and how to reach it; it is never left somewhere
+unknown without saying where it was last seen and how to recover (`dxl
+reset ID --keep id` brings it back to the factory rate). Before a rate many
+USB adapters cannot do (above 4.5 Mbps), or one that leaves other servos at
+the old rate, it warns and asks.
+EOF
+run dxl set-baud 1 2M
+run dxl set-baud 1 10.5M --yes
+run dxl set-baud 1 1M --yes
+run dxl --baud 1M ping 1 3
+cat <<'EOF'
+## dxl reset ID [--keep id|id-baud|none]
+Factory reset with option 0x01 (`--keep id`), 0x02 (`--keep id-baud`, the
+default) or 0xFF (`--keep none`). Before anything is sent, the whole control
+table is saved (the `dxl dump` YAML, which `dxl restore` reads) to a new file
+(`--backup PATH`, or under `$DXL_BACKUP_DIR`, default
+`~/.local/state/dxlcli/backups`; never over an existing file) and its path is
+printed. It warns when the reset would land the servo on an ID another servo
+holds at that rate. After the reset the servo is looked for at the ID and
+rate the option leaves it with. ID 254 is refused: firmware ignores a
+broadcast reset of everything.
+EOF
+run dxl --baud 1M reset 1 --keep id --backup backup-1.yaml --yes
+run "head -12 backup-1.yaml"
+run dxl reset 254 --keep none --yes
+cat <<'EOF'
+## dxl reboot ID...|all
+RAM back to initial values (torque off), EEPROM kept; waits for the servo to
+answer again and reports how long it took. A reboot also clears a hardware
+alert once its cause is gone.
+EOF
+run dxl reboot 2
+cat <<'EOF'
+## dxl clear ID
+Resets the multi-turn revolution count. A moving servo answers Result Fail;
+dxlcli says so and how to stop it first (wait until Moving is 0, set Goal
+Position to Present Position, or turn torque off).
+EOF
+run dxl clear 2
+cat <<'EOF'
+## dxl doctor
+"Why is there no status packet?" Opens the port (a missing port or a
+permission problem is the first finding), reads the adapter latency timer,
+scans every X-series rate (`--rates` to narrow it, `--ids` likewise), spots
+servos at unexpected rates, duplicate IDs (colliding replies, or an ID that
+answers alone but is hidden in a broadcast), Protocol 1.0 devices (a 1.0 ping
+to IDs 0..10 at 57600 and 1 Mbps: 1.0 devices do not answer a broadcast
+ping), and servos with the Alert bit set (naming the Hardware Error Status
+bits). Each finding comes with its next step. Exit status 1 when it found a
+problem.
+EOF
+run dxl doctor --rates 57600,1M --ids 0-10
+run dxl doctor --port /dev/ttyUSB7
