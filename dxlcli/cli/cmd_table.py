@@ -56,6 +56,8 @@ def _range(item: "Item") -> str:
     high = "" if item.max is None else str(item.max)
     if item.limited_by and item.max is None:
         high = item.limited_by
+    elif item.limited_by:
+        return f"{low}..{high}, within {item.limited_by}"
     return f"{low}..{high}"
 
 

@@ -78,7 +78,7 @@ def test_table_json(dxl):
     assert all(list(item) == ITEM_KEYS for item in doc["items"])
     goal = next(item for item in doc["items"] if item["name"] == "Goal Position")
     assert (goal["address"], goal["size"], goal["access"], goal["area"]) == (116, 4, "RW", "RAM")
-    assert (goal["unit"], goal["scale"], goal["signed"], goal["min"], goal["max"]) == ("deg", 0.088, True, None, None)
+    assert (goal["unit"], goal["scale"], goal["signed"], goal["min"], goal["max"]) == ("deg", 0.088, True, -1048575, 1048575)
     assert doc["baud_rates"] == {"0": 9600, "1": 57600, "2": 115200, "3": 1000000, "4": 2000000, "5": 3000000, "6": 4000000, "7": 4500000}
     assert doc["operating_modes"]["3"] == "Position Control"
     assert doc["hardware_error_bits"]["5"] == "Overload Error"
@@ -119,7 +119,7 @@ def test_table_human(dxl):
     assert lines[0] == "XM430-W350 (model number 1020, family X430)"
     assert lines[1].split() == ["Address", "Size", "Name", "Access", "Area", "Initial", "Range", "Unit"]
     rows = [line.split() for line in lines]
-    assert ["116", "4", "Goal", "Position", "RW", "RAM", "see", "Max", "Position", "Limit", "deg", "(0.088/step)"] in rows
+    assert ["116", "4", "Goal", "Position", "RW", "RAM", "-1048575..1048575,", "within", "Max", "Position", "Limit", "deg", "(0.088/step)"] in rows
     assert ["7", "1", "ID", "RW", "EEPROM", "1", "0..252"] in rows
     assert "Baud Rate codes (bps): 0=9600, 1=57600, 2=115200, 3=1000000, 4=2000000, 5=3000000, 6=4000000, 7=4500000" in lines
 
