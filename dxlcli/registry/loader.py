@@ -213,15 +213,64 @@ def model_files(extra_dirs: Iterable[str] = ()) -> List[Path]:
     return files
 
 
-def load_all(extra_dirs: Optional[Iterable[str]] = None) -> List[ModelEntry]:
+INDEX_FILE = MODELS_DIR / "index.json"
+
+
+def build_index(entries: Iterable[ModelEntry]) -> List[Dict[str, Any]]:
+    """What index.json holds: every packaged model's name, number, family and file."""
+    return [{"name": e.name, "number": e.number, "family": e.family, "file": e.path.name} for e in entries]
+
+
+def _indexed_entries() -> Optional[List[ModelEntry]]:
+    """Entries from index.json, each parsing only its own file on first use; None when stale or absent.
+
+    The index is derived from the data (tools/make_registry_index.py, kept in
+    sync by a test): it lets `dxl models` and TAB completion skip parsing
+    every YAML file. The data files stay the truth: a model is built from them.
+    """
+    import json
+
+    try:
+        rows = json.loads(INDEX_FILE.read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    files = {p.name for p in MODELS_DIR.glob("*.yaml")}
+    if {row["file"] for row in rows} != files:
+        return None
+    cache: Dict[str, List[ModelEntry]] = {}
+
+    def builder(file: str, name: str) -> Callable[[], ControlTable]:
+        def build() -> ControlTable:
+            if file not in cache:
+                cache[file] = load_file(MODELS_DIR / file)
+            for entry in cache[file]:
+                if entry.name == name:
+                    return entry.table
+            raise InputError(f"control table {file}: model {name} listed in index.json is not in the file; run tools/make_registry_index.py")
+
+        return build
+
+    return [ModelEntry(row["name"], row["number"], row["family"], MODELS_DIR / row["file"], builder(row["file"], row["name"])) for row in rows]
+
+
+def load_all(extra_dirs: Optional[Iterable[str]] = None, *, use_index: bool = True) -> List[ModelEntry]:
     """Every model of every data file, checked for unique numbers and names."""
     if extra_dirs is None:
         extra_dirs = os.environ.get("DXL_MODELS_PATH", "").split(os.pathsep)
+    extra_dirs = [d for d in extra_dirs if d]
     entries: List[ModelEntry] = []
     by_number: Dict[Any, ModelEntry] = {}
     by_name: Dict[Any, ModelEntry] = {}
-    for path in model_files(extra_dirs):
-        for entry in load_file(path):
+    indexed = _indexed_entries() if use_index else None
+    sources: List[Any] = []
+    if indexed is not None:
+        sources.append((MODELS_DIR / "index.json", indexed))
+        paths = [p for p in model_files(extra_dirs) if p.parent != MODELS_DIR]
+    else:
+        paths = model_files(extra_dirs)
+    sources += [(path, None) for path in paths]
+    for path, ready in sources:
+        for entry in ready if ready is not None else load_file(path):
             for key, index, label in ((entry.number, by_number, "model number"), (normalise(entry.name), by_name, "model name")):
                 if key in index:
                     raise InputError(

@@ -121,3 +121,26 @@ def test_docs_list_every_model():
     docs = (Path(__file__).resolve().parents[2] / "docs" / "registry.md").read_text(encoding="utf-8")
     missing = [f"{t.model} ({t.number})" for t in TABLES if f"{t.model} ({t.number})" not in docs]
     assert missing == []
+
+
+def test_index_json_is_in_sync_with_the_data():
+    """index.json (for fast start-up) must list exactly what the YAML files hold."""
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+    import make_registry_index
+
+    from dxlcli.registry.loader import INDEX_FILE
+
+    assert INDEX_FILE.read_text() == make_registry_index.index_text(), "run: python tools/make_registry_index.py"
+
+
+def test_indexed_and_full_loads_agree():
+    from dxlcli.registry.loader import load_all
+
+    full = {e.name: e.table for e in load_all([], use_index=False)}
+    fast = {e.name: e.table for e in load_all([])}
+    assert set(full) == set(fast)
+    for name in ("XM430-W350", "PH54-200-S500-R", "XL-320"):
+        assert full[name].items == fast[name].items
