@@ -100,6 +100,7 @@ def confirm(question: str) -> None:
     try:
         answer = click.confirm(question, default=False, err=True)
     except click.exceptions.Abort:
+        click.echo(err=True)  # end the unanswered prompt's line
         raise InputError("no confirmation (stdin closed): nothing was changed; add --yes to run without asking") from None
     if not answer:
         raise DxlError("not confirmed: nothing was changed")

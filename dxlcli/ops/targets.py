@@ -91,6 +91,8 @@ def parse_ids(text: str, *, allow_all: bool = False) -> Optional[List[int]]:
             continue
         if "-" in part[1:]:
             low_text, high_text = part.split("-", 1)
+            if not low_text.strip() or not high_text.strip():
+                raise InputError(f"ID range {part!r} is missing an end; write it like 1-20")
             low, high = parse_id(low_text), parse_id(high_text)
             if high < low:
                 raise InputError(f"ID range {part!r} runs backwards; write it low-high, e.g. {high}-{low}")

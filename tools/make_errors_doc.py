@@ -1,0 +1,123 @@
+"""Write docs/errors.md: every case of tools/error_cases.txt run for real, with its exit code and message.
+
+    python tools/make_errors_doc.py
+"""
+
+from __future__ import annotations
+
+import os
+import shlex
+import sys
+import tempfile
+from pathlib import Path
+from typing import List, Tuple
+
+ROOT = Path(__file__).resolve().parent.parent
+CASES = ROOT / "tools" / "error_cases.txt"
+DOC = ROOT / "docs" / "errors.md"
+
+BENCH = "servos:\n  - {id: 1, model: XM430-W350, values: {Torque Enable: 1}}\n  - {id: 2, model: XL430-W250}\n"
+FILES = {
+    "bench.yaml": BENCH,
+    "not-yaml.yaml": "servos: [\n",
+    "plan-bad-item.yaml": "servos:\n  - id: 1\n    model: XM430-W350\n    items:\n      Goal Positon: 3\n",
+    "existing.yaml": "keep me\n",
+    "capture.bin": "\x00\x01\x02\xff\xfe",
+}
+
+
+def read_cases() -> List[Tuple[str, str]]:
+    """(section, command) pairs, in file order."""
+    section, cases = "", []
+    for line in CASES.read_text().splitlines():
+        if line.startswith("## "):
+            section = line[3:].strip()
+        elif line.strip() and not line.startswith("#"):
+            cases.append((section, line.strip()))
+    return cases
+
+
+def prepare(folder: Path) -> None:
+    for name, text in FILES.items():
+        (folder / name).write_text(text)
+    (folder / "dump.yaml").write_text("dxlcli_dump: 1\nservos:\n  - {id: 1, model_number: 1020, items: {ID: 1}}\n")
+
+
+def run_case(command: str) -> Tuple[int, str, str]:
+    """Exit code, the last stderr line, and whether a traceback appeared; in the current folder."""
+    from click.testing import CliRunner
+
+    from dxlcli.cli import cli
+    from dxlcli.sim import world
+
+    world.forget_buses()
+    try:
+        runner = CliRunner(mix_stderr=False)
+    except TypeError:
+        runner = CliRunner()
+    result = runner.invoke(cli, ["--port", "sim://bench.yaml"] + shlex.split(command), prog_name="dxl", input="")
+    stderr = result.stderr if result.stderr_bytes is not None else result.output
+    lines = [line for line in stderr.splitlines() if line.startswith("Error:")]
+    traceback = "Traceback" in stderr + result.output or result.exception is not None and not isinstance(result.exception, SystemExit)
+    return result.exit_code, (lines[-1] if lines else ""), "traceback" if traceback else ""
+
+
+def main() -> None:
+    rows = []
+    with tempfile.TemporaryDirectory() as tmp:
+        old = os.getcwd()
+        os.chdir(tmp)
+        try:
+            prepare(Path(tmp))
+            for section, command in read_cases():
+                code, message, traceback = run_case(command)
+                if traceback or not message:
+                    sys.exit(f"case {command!r}: exit {code}, message {message!r} {traceback}: fix it before documenting")
+                rows.append((section, command, code, message))
+        finally:
+            os.chdir(old)
+    out = [HEAD]
+    current = None
+    for section, command, code, message in rows:
+        if section != current:
+            out.append(f"\n### {section}\n\n| command | exit | message |\n|---|---|---|")
+            current = section
+        cell = message.replace("|", "\\|")
+        out.append(f"| `dxl {command}` | {code} | `{cell}` |")
+    DOC.write_text("\n".join(out) + "\n")
+
+
+HEAD = """# Errors: exit codes and messages
+
+Every failure is one line on stderr, `Error: ` and what was wrong, with the
+values involved and what to do; never a traceback (`--debug` shows one). The
+exit code says what kind of failure it was:
+
+| code | meaning |
+|---|---|
+| 0 | success |
+| 1 | a servo answered with an error or its Alert bit, a verification failed, a frame was bad, a dry run or diff found changes, a confirmation was declined |
+| 2 | usage or input error: bad argument, unknown item (with a suggestion), value out of range or of the wrong unit, bad plan/dump/bus file, bad hex |
+| 3 | no reply, or only corrupt replies, after the retries |
+| 4 | the port cannot be opened (missing, busy, permission; on Linux the dialout hint), unknown URL, or a rate the port refuses |
+| 70 | internal error, a bug: rerun with `--debug` and report it |
+
+Codes are only ever added. Usage errors found by click (a bad option, a bad
+ID list) print the usage line first, then the `Error:` line.
+
+## The catalogue
+
+Each row is run by the test suite (`tests/cli/test_errors_catalogue.py`)
+exactly as written, after `dxl --port sim://bench.yaml`, in a folder holding:
+`bench.yaml` (ID 1 XM430-W350 with torque on at power-up, ID 2 XL430-W250, both
+at 57600 bps), `not-yaml.yaml` (`servos: [`), `plan-bad-item.yaml` (a plan
+with the item `Goal Positon`), `existing.yaml`, `capture.bin` (five binary
+bytes) and `dump.yaml` (a one-servo dump). Regenerate the page with
+`python tools/make_errors_doc.py` after adding a case to
+`tools/error_cases.txt`.
+"""
+
+
+if __name__ == "__main__":
+    sys.path.insert(0, str(ROOT))
+    main()
