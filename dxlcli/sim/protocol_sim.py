@@ -17,7 +17,7 @@ from __future__ import annotations
 import random
 import threading
 import time
-from typing import List, Optional, Tuple
+from typing import List, Tuple
 from urllib.parse import parse_qs, urlsplit
 
 from serial.serialutil import PortNotOpenError, SerialBase, SerialException, Timeout
@@ -88,6 +88,8 @@ class Serial(SerialBase):
                         raise ValueError
                 elif key == "silent":
                     options[key] = {int(v) for v in value.split(",") if v}
+                    if any(not 0 <= v <= 252 for v in options[key]):
+                        raise ValueError
                 elif key == "seed":
                     options[key] = int(value)
                 elif key == "latency":

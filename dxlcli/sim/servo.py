@@ -28,6 +28,8 @@ ACCESS_ERROR = 0x07
 ALERT = 0x80
 
 DEFAULT_FIRMWARE = 48
+ROOM_TEMPERATURE_C = 32  # Present Temperature of an idle servo on a bench
+SUPPLY_VOLTS = 12.0
 DEFAULT_SPEED_RPM = 60.0  # when Profile Velocity is 0 ("infinite"): a plausible top speed
 POSITION_CONTROL_MODES = (3,)  # Goal Position limited by Min/Max Position Limit only here
 
@@ -60,6 +62,7 @@ class SimServo:
         self.pending: Optional[Tuple[int, bytes]] = None  # Reg Write, held until Action
         self._moved_at: Optional[float] = None
         self._position: float = 0.0
+        self._limit_names = frozenset(item.limited_by for item in table.items if item.limited_by)
         self._load_initial(keep=())
         self.set_role("id", servo_id)
         self.set_role("baud", table.baud_code(baud))
@@ -71,26 +74,66 @@ class SimServo:
     def _load_initial(self, keep: Tuple[str, ...]) -> None:
         kept = {role: self.get_role(role) for role in keep}
         for item in self.table.items:
-            value = item.initial if item.initial is not None else 0
-            self._store(item, value)
+            self._store(item, self.initial_value(item))
         self._store_role("model_number", self.table.number)
         self._store_role("firmware", self.firmware)
-        self._store_role("temperature", 32)
-        voltage = self.table.role("voltage")
-        if voltage is not None and voltage.scale:
-            self._store(voltage, int(round(12.0 / voltage.scale)))
+        self._store_sensors()
         self._store_role("present_position", self._mid_position())
         self._store_role("goal_position", self._mid_position())
         for role, value in kept.items():
             if value is not None:
                 self.set_role(role, value)
 
+    def initial_value(self, item: Item) -> int:
+        """What ``item`` holds out of the box: its initial value; where the data has none,
+        the maximum for a limit item (so the items it bounds stay writable), else 0."""
+        if item.initial is not None:
+            return item.initial
+        if item.max is not None and item.name in self._limit_names:
+            return item.max
+        return 0
+
+    def _store_sensors(self) -> None:
+        """Present Temperature and Input Voltage: a servo idling on its bench supply."""
+        self._store_role("temperature", ROOM_TEMPERATURE_C)
+        voltage = self.table.role("voltage")
+        if voltage is not None and voltage.scale:
+            self._store(voltage, int(round(self._supply_volts() / voltage.scale)))
+
+    def _supply_volts(self) -> float:
+        """12 V when the model's voltage limits allow it, else the middle of its limits
+        (an XL330 on 12 V would raise an Input Voltage Error)."""
+        low_item = self.table.find("Min Voltage Limit")
+        high_item = self.table.find("Max Voltage Limit")
+        if low_item is None or high_item is None or low_item.initial is None or high_item.initial is None:
+            return SUPPLY_VOLTS
+        low = low_item.initial * (low_item.scale or 0.1)
+        high = high_item.initial * (high_item.scale or 0.1)
+        if low <= SUPPLY_VOLTS <= high:
+            return SUPPLY_VOLTS
+        return (low + high) / 2.0
+
     def _mid_position(self) -> int:
-        """Half a turn: where a servo fresh out of the box happens to sit."""
+        """The middle of the position range: where a servo fresh out of the box happens to sit
+        (2048 on an X series, 0 on a PRO, 512 on an XL-320)."""
+        low = self.table.find("Min Position Limit")
+        high = self.table.find("Max Position Limit")
+        if low is not None and high is not None and low.initial is not None and high.initial is not None:
+            return (low.initial + high.initial + 1) // 2
+        position = self.table.role("goal_position")
+        if position is not None and position.min is not None and position.max is not None:
+            return (position.min + position.max + 1) // 2
+        return self._ticks_per_turn() // 2
+
+    def _ticks_per_turn(self) -> int:
+        """Position units in one revolution: 4096 on an X series (its 0.088 deg scale is rounded)."""
+        high = self.table.find("Max Position Limit")
+        if high is not None and high.min == 0 and high.max:
+            return high.max + 1
         position = self.table.role("goal_position")
         if position is not None and position.unit == "deg" and position.scale:
-            return int(round(180.0 / position.scale))
-        return 0
+            return int(round(360.0 / position.scale))
+        return 4096
 
     def _store(self, item: Item, value: int) -> None:
         low = -(1 << (item.size * 8 - 1))
@@ -154,7 +197,7 @@ class SimServo:
         """EEPROM items that differ from their initial value (what a bus file saves)."""
         changed = {}
         for item in self.table.items:
-            if item.eeprom and item.writable and item.initial is not None and self.get(item) != item.initial:
+            if item.eeprom and item.writable and self.get(item) != self.initial_value(item):
                 changed[item.name] = self.get(item)
         return changed
 
@@ -180,26 +223,30 @@ class SimServo:
         else:
             self._position += step if distance > 0 else -step
         self._store(present, int(round(self._position)))
-        threshold = self.get_role("moving_threshold") or 10
-        self._set_moving(abs(goal - self._position) > threshold, 1 if distance > 0 else -1)
+        self._set_moving(self._position != goal, 1 if distance > 0 else -1)
 
     def _units_per_second(self) -> float:
-        position = self.table.role("goal_position")
+        """Position units per second: Profile Velocity, or DEFAULT_SPEED_RPM when it is 0."""
         velocity = self.table.role("profile_velocity")
         rpm = DEFAULT_SPEED_RPM
         if velocity is not None and velocity.scale and self.get(velocity) > 0:
             rpm = self.get(velocity) * velocity.scale
-        degrees_per_unit = position.scale if position is not None and position.unit == "deg" and position.scale else 0.088
-        return rpm * 360.0 / 60.0 / degrees_per_unit
+        return rpm / 60.0 * self._ticks_per_turn()
 
     def _set_moving(self, moving: bool, direction: int) -> None:
-        self._store_role("moving", 1 if moving else 0)
+        """Present Velocity while travelling; Moving is 1 while it exceeds Moving Threshold
+        (both in velocity units, as the e-manual defines Moving)."""
+        speed = 0
         velocity = self.table.role("present_velocity")
+        if moving and velocity is not None and velocity.scale:
+            rpm = self._units_per_second() * 60.0 / self._ticks_per_turn()
+            speed = max(1, int(round(rpm / velocity.scale))) * direction
         if velocity is not None:
-            speed = 0
-            if moving and velocity.scale:
-                speed = int(round(self._units_per_second() * 0.088 * 60 / 360 / velocity.scale)) * direction
             self._store(velocity, speed)
+        threshold = self.get_role("moving_threshold")
+        if velocity is not None and velocity.scale and threshold is not None:
+            moving = moving and abs(speed) > threshold
+        self._store_role("moving", 1 if moving else 0)
 
     @property
     def moving(self) -> bool:
@@ -353,39 +400,39 @@ class SimServo:
         return Response(after=self.apply_write(address, data))
 
     def factory_reset(self, option: int) -> None:
+        """Control table back to initial values (option FF: all, 01: all but ID, 02: all but
+        ID and Baud Rate); the horn stays where it physically is; torque is off."""
         keep = {0xFF: (), 0x01: ("id",), 0x02: ("id", "baud")}[option]
+        position = self._position
         self._load_initial(keep=keep)
         self.pending = None
-        self._position = float(self.get_role("present_position") or 0)
+        self._moved_at = None
+        self._hold(position)
+
+    def _hold(self, position: float) -> None:
+        """After a reset: Present Position is where the horn is, and Goal Position matches it."""
+        self._position = position
+        self._store_role("present_position", int(round(position)))
+        self._store_role("goal_position", int(round(position)))
 
     def reboot(self) -> None:
         """RAM back to initial values (torque off); EEPROM kept."""
         position = self._position
         for item in self.table.items:
             if not item.eeprom:
-                self._store(item, item.initial if item.initial is not None else 0)
-        self._store_role("temperature", 32)
-        voltage = self.table.role("voltage")
-        if voltage is not None and voltage.scale:
-            self._store(voltage, int(round(12.0 / voltage.scale)))
-        self._position = position
-        self._store_role("present_position", int(round(position)))
+                self._store(item, self.initial_value(item))
+        self._store_sensors()
         self.pending = None
         self._moved_at = None
+        self._hold(position)
 
     def clear(self, params: bytes) -> Response:
         if len(params) != 5 or params[0] != CLEAR_MULTI_TURN or params[1:] != CLEAR_MULTI_TURN_KEY:
             return Response(INSTRUCTION_ERROR)
         if self.moving:
             return Response(RESULT_FAIL)
-        present = self.table.role("present_position")
-        if present is not None:
-            position = self.table.role("goal_position")
-            per_turn = int(round(360.0 / position.scale)) if position is not None and position.unit == "deg" and position.scale else 4096
-            self._position = float(int(self._position) % per_turn)
-            self._store(present, int(self._position))
-            if position is not None:
-                self._store(position, int(self._position))
+        if self.table.role("present_position") is not None:
+            self._hold(float(int(round(self._position)) % self._ticks_per_turn()))
         return Response()
 
     def error_byte(self, error: int) -> int:

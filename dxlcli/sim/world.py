@@ -10,6 +10,7 @@ Imports protocol, registry and errors; never serial.
 
 from __future__ import annotations
 
+import math
 import os
 import random
 import struct
@@ -30,6 +31,7 @@ from dxlcli.protocol import (
     StatusPacket,
     StreamParser,
     encode_status,
+    parse_all,
 )
 from dxlcli.protocol.fast import encode_fast_reply
 from dxlcli.protocol.parser import BAD_CRC
@@ -38,6 +40,8 @@ from dxlcli.sim.servo import CRC_ERROR, Response, SimServo
 
 MAX_BUS_FILE_BYTES = 1 << 20
 STAGGER_MODELS = ("back-to-back", "slot", "3ms")
+STAGGER_3MS_S = 0.003
+PING_REPLY_BYTES = 14
 FAST_READS = (Instruction.FAST_SYNC_READ, Instruction.FAST_BULK_READ)
 
 # The bench behind a bare sim://: two models, one servo at another rate.
@@ -59,11 +63,15 @@ class Faults:
     rng: random.Random = field(default_factory=random.Random)
 
     def apply(self, reply: bytes) -> bytes:
+        """What of ``reply`` reaches the host: nothing (drop), one byte flipped (corrupt),
+        garbage in front (noise). Each is drawn independently, in that order."""
         if self.drop and self.rng.random() < self.drop:
             return b""
         if self.corrupt and self.rng.random() < self.corrupt:
+            # a byte after the length field: the header still syncs, so the host sees a CRC
+            # failure (a flipped header or length would look like garbage or a cut packet)
             data = bytearray(reply)
-            data[self.rng.randrange(len(data))] ^= self.rng.randrange(1, 256)
+            data[self.rng.randrange(min(7, len(data) - 1), len(data))] ^= self.rng.randrange(1, 256)
             reply = bytes(data)
         if self.noise and self.rng.random() < self.noise:
             reply = bytes(self.rng.randrange(256) for _ in range(self.rng.randrange(1, 9))) + reply
@@ -80,7 +88,9 @@ def collide(replies: Sequence[bytes]) -> bytes:
 
     The later transmitter is a byte late (clocks and return delays never match
     exactly); overlapping bytes AND together, as on an open-drain line. The
-    header then reads FF FD ..., which no receiver accepts.
+    header survives (FF FF FD 00 AND FF FF FF FD), but the ID reads 00 and
+    length, data and CRC are mixed, so no receiver accepts it. Should the mix
+    ever pass a CRC by chance, its CRC is spoiled: a collision is never a packet.
     """
     out = bytearray(replies[0])
     for reply in replies[1:]:
@@ -89,6 +99,9 @@ def collide(replies: Sequence[bytes]) -> bytes:
             out += b"\xff" * (len(late) - len(out))
         for i, byte in enumerate(late):
             out[i] &= byte
+    for event in parse_all(bytes(out)):
+        if isinstance(event, Frame):
+            out[event.offset + len(event.raw) - 1] ^= 0xFF
     return bytes(out)
 
 
@@ -109,10 +122,10 @@ class SimBus:
         faults = faults or Faults()
         out: List[Tuple[float, bytes]] = []
         with self.lock:
-            before = self._eeprom_snapshot()
+            before = self._eeprom_snapshot() if self.path is not None else None
             for event in self._parser.feed(data):
                 out += self._dispatch(event, baud, faults, stagger)
-            if self.path is not None and self._eeprom_snapshot() != before:
+            if before is not None and self._eeprom_snapshot() != before:
                 self.save()
         return out
 
@@ -128,7 +141,9 @@ class SimBus:
         now = self.clock()
         hearing = self.listening(baud, faults)
         if isinstance(event, BadFrame):
-            if event.kind != BAD_CRC or event.servo_id == BROADCAST_ID:
+            # a CRC Error reply goes only to an instruction addressed to one servo; a
+            # corrupted status packet (another device's reply) is ignored like a good one
+            if event.kind != BAD_CRC or event.servo_id == BROADCAST_ID or event.instruction == Instruction.STATUS:
                 return []
             targets = [s for s in hearing if s.servo_id == event.servo_id]
             replies = [(s, Response(CRC_ERROR)) for s in targets if s.answers(event.instruction or 0, False)]
@@ -172,36 +187,49 @@ class SimBus:
 
     def _send(self, replies, baud: int, faults: Faults, start: float) -> List[Tuple[float, bytes]]:
         """One reply slot: several servos answering at once collide."""
+        return self._slot(replies, baud, faults, start)[0]
+
+    def _slot(self, replies, baud: int, faults: Faults, free_at: float) -> Tuple[List[Tuple[float, bytes]], float]:
+        """The reply of the servos in ``replies`` (one ID) once the line is free at ``free_at``.
+
+        Returns ``([(start_s, bytes)], end_s)``: the reply starts after the Return Delay
+        Time and the line is busy until ``end_s``. Silent servos send nothing and take no
+        time; a dropped reply was still sent, so its time passes; noise lengthens it.
+        """
         speaking = [(s, r) for s, r in replies if s.servo_id not in faults.silent]
         if not speaking:
-            return []
-        delay = max(s.return_delay_s for s, _ in speaking)
+            return [], free_at
+        start = free_at + max(s.return_delay_s for s, _ in speaking)
         raw = [self._reply_bytes(s, r) for s, r in speaking]
-        wire = raw[0] if len(raw) == 1 else collide(raw)
-        wire = faults.apply(wire)
-        return [(start + delay, wire)] if wire else []
+        clean = raw[0] if len(raw) == 1 else collide(raw)
+        wire = faults.apply(clean)
+        end = start + wire_time(len(wire or clean), baud)
+        return ([(start, wire)] if wire else []), end
 
     def _broadcast_ping(self, replies, baud: int, faults: Faults, stagger: str) -> List[Tuple[float, bytes]]:
+        """Every servo answers, in ID order; ``stagger`` says when each one's turn comes.
+
+        back-to-back: right after the previous reply. slot: ID i's turn is at
+        i x (14-byte reply time + its Return Delay Time). 3ms: ID i's turn is at
+        i x 3 ms. A turn never starts while an earlier reply is on the line; each
+        reply then waits its own Return Delay Time.
+        """
         by_id: Dict[int, list] = {}
         for servo, response in replies:
             by_id.setdefault(servo.servo_id, []).append((servo, response))
         out: List[Tuple[float, bytes]] = []
-        reply_time = wire_time(14, baud)
-        cursor = 0.0
+        reply_time = wire_time(PING_REPLY_BYTES, baud)
+        line_free = 0.0
         for servo_id in sorted(by_id):
             group = by_id[servo_id]
             delay = max(s.return_delay_s for s, _ in group)
             if stagger == "slot":
-                start = servo_id * (reply_time + delay)
+                turn = servo_id * (reply_time + delay)
             elif stagger == "3ms":
-                start = servo_id * 0.003
-            else:  # back-to-back: right after the previous reply, after its own return delay
-                start = cursor
-            sent = self._send(group, baud, faults, start - delay if stagger != "back-to-back" else start)
-            if sent:
-                cursor = sent[-1][0] + wire_time(len(sent[-1][1]), baud)
+                turn = servo_id * STAGGER_3MS_S
             else:
-                cursor = max(cursor, start + delay + reply_time)
+                turn = 0.0
+            sent, line_free = self._slot(group, baud, faults, max(turn, line_free))
             out += sent
         return out
 
@@ -238,10 +266,9 @@ class SimBus:
                 data = response.params if not response.error else bytes(length)
                 slots.append((servo_id, servo.error_byte(response.error), data))
                 continue
-            sent = self._send(responses, baud, faults, cursor)
-            if sent:
+            if responses:  # each reply waits for the one before it to end
+                sent, cursor = self._slot(responses, baud, faults, cursor)
                 out += sent
-                cursor = sent[-1][0] + wire_time(len(sent[-1][1]), baud)
         if fast and slots:
             # the first servo announces the whole chain's length; a missing servo cuts it short
             declared = 1 + sum(length + 4 for _, _, length in entries)
@@ -303,14 +330,25 @@ class SimBus:
         text = "# dxlcli simulated bus: servos and their EEPROM (RAM values are power-up values)\n"
         text += yaml.safe_dump(self.to_document(), sort_keys=False)
         fd, tmp = tempfile.mkstemp(prefix=".bus-", dir=str(self.path.parent))
-        with os.fdopen(fd, "w", encoding="utf-8") as handle:
-            handle.write(text)
-        os.replace(tmp, self.path)
+        try:
+            with os.fdopen(fd, "w", encoding="utf-8") as handle:
+                handle.write(text)
+            try:  # mkstemp makes the file 0600: keep the bus file's own mode
+                os.chmod(tmp, self.path.stat().st_mode & 0o777)
+            except FileNotFoundError:
+                os.chmod(tmp, 0o644)
+            os.replace(tmp, self.path)
+        except BaseException:
+            if os.path.exists(tmp):
+                os.unlink(tmp)
+            raise
 
 
 # ---------------------------------------------------------------- building buses
-def build_servos(entries: List[Dict[str, Any]], where: str) -> Tuple[List[SimServo], List[Dict[str, int]]]:
-    """Servos from bus-file entries; errors name the file and entry.
+def build_servos(
+    entries: List[Dict[str, Any]], where: str, labels: Optional[Sequence[str]] = None
+) -> Tuple[List[SimServo], List[Dict[str, int]]]:
+    """Servos from bus-file entries; errors name the file and entry (or ``labels[i]``).
 
     Raises:
         InputError: unknown model or item, bad ID or baud, bad value.
@@ -318,7 +356,7 @@ def build_servos(entries: List[Dict[str, Any]], where: str) -> Tuple[List[SimSer
     registry = get_registry()
     servos, ram = [], []
     for index, entry in enumerate(entries):
-        at = f"{where}: servos[{index}]"
+        at = labels[index] if labels else f"{where}: servos[{index}]"
         if not isinstance(entry, dict) or "id" not in entry or "model" not in entry:
             raise InputError(f"{at}: each servo needs 'id' and 'model'")
         unknown = set(entry) - {"id", "model", "baud", "firmware", "values", "ignore_writes"}
@@ -344,29 +382,95 @@ def build_servos(entries: List[Dict[str, Any]], where: str) -> Tuple[List[SimSer
     return servos, ram
 
 
-def load_bus_file(path: Path) -> SimBus:
-    """A SimBus from a bus file.
+def load_bus_file(path: Path, *, name: Optional[str] = None) -> SimBus:
+    """A SimBus from a bus file; messages call it ``name`` (the path as the user typed it).
 
     Raises:
         InputError: missing, too large, not YAML, or bad entries; the message names the file.
     """
     import yaml
 
+    path = Path(path)
+    shown = name or str(path)
     try:
         size = path.stat().st_size
         if size > MAX_BUS_FILE_BYTES:
-            raise InputError(f"bus file {path}: {size} bytes is more than the {MAX_BUS_FILE_BYTES} allowed")
+            raise InputError(f"bus file {shown}: {size} bytes is more than the {MAX_BUS_FILE_BYTES} allowed")
         doc = yaml.safe_load(path.read_text(encoding="utf-8"))
     except FileNotFoundError:
-        raise InputError(f"bus file {path} does not exist; create one with 'dxl sim init {path}'") from None
+        raise InputError(f"bus file {shown} does not exist; create one with 'dxl sim init {shown}'") from None
     except OSError as error:
-        raise InputError(f"bus file {path}: {error.strerror}") from None
+        raise InputError(f"bus file {shown}: {error.strerror}") from None
     except yaml.YAMLError as error:
-        raise InputError(f"bus file {path}: not valid YAML: {str(error).splitlines()[0]}") from None
+        raise InputError(f"bus file {shown}: not valid YAML: {str(error).splitlines()[0]}") from None
     if not isinstance(doc, dict) or not isinstance(doc.get("servos"), list):
-        raise InputError(f"bus file {path}: expected a mapping with a 'servos' list")
-    servos, ram = build_servos(doc["servos"], f"bus file {path}")
+        raise InputError(f"bus file {shown}: expected a mapping with a 'servos' list")
+    servos, ram = build_servos(doc["servos"], f"bus file {shown}")
     return SimBus(servos, path, ram)
+
+
+def parse_servo_spec(spec: str) -> Dict[str, Any]:
+    """A bus-file entry from ``ID:MODEL[@BAUD]`` (``1:XM430-W350@1000000``; ``@1M`` works too).
+
+    Raises:
+        InputError: not of that form, or the ID or baud is not a number.
+    """
+    form = "give --servo as ID:MODEL[@BAUD], e.g. 1:XM430-W350@57600"
+    head, sep, model = str(spec).partition(":")
+    if not sep or not head.strip() or not model.strip():
+        raise InputError(f"bad --servo {spec!r}; {form}")
+    model, at, baud_text = model.partition("@")
+    try:
+        servo_id = int(head.strip())
+    except ValueError:
+        raise InputError(f"bad --servo {spec!r}: ID {head.strip()!r} is not a number; {form}") from None
+    entry: Dict[str, Any] = {"id": servo_id, "model": model.strip()}
+    if at:
+        entry["baud"] = _parse_rate(baud_text.strip(), spec, form)
+    else:
+        entry["baud"] = 57600
+    return entry
+
+
+def _parse_rate(text: str, spec: str, form: str) -> int:
+    scale = 1
+    if text[-1:].lower() in ("k", "m"):
+        scale = 1000 if text[-1].lower() == "k" else 1000000
+        text = text[:-1]
+    try:
+        rate = float(text) * scale
+    except ValueError:
+        raise InputError(f"bad --servo {spec!r}: baud {text!r} is not a number; {form}") from None
+    if not math.isfinite(rate) or rate <= 0 or rate != int(rate):
+        raise InputError(f"bad --servo {spec!r}: baud must be a positive whole number of bps; {form}")
+    return int(rate)
+
+
+def init_bus_file(
+    path: Path, entries: Optional[List[Dict[str, Any]]] = None, *, force: bool = False, labels: Optional[Sequence[str]] = None
+) -> SimBus:
+    """Write a starting bus file (``entries``, or the built-in bench) and return its bus.
+
+    ``labels`` name the entries in error messages (the --servo values as typed).
+
+    Raises:
+        InputError: the file exists and ``force`` is false, or an entry is bad
+        (unknown model, ID out of range, a rate the model does not have).
+    """
+    path = Path(path)
+    if path.exists() and not force:
+        raise InputError(f"{path} already exists; use --force to overwrite it")
+    if path.exists() and path.is_dir():
+        raise InputError(f"{path} is a directory; give a file name such as {path / 'bench.yaml'}")
+    servos, ram = build_servos(list(entries or DEFAULT_BENCH), "built-in bench", labels if entries else None)
+    if not path.parent.is_dir():
+        raise InputError(f"cannot write {path}: folder {path.parent} does not exist")
+    bus = SimBus(servos, path, ram)
+    try:
+        bus.save()
+    except OSError as error:
+        raise InputError(f"cannot write {path}: {error.strerror}") from None
+    return bus
 
 
 def default_bus() -> SimBus:
@@ -380,11 +484,11 @@ _BUSES_LOCK = threading.Lock()
 
 def get_bus(target: str) -> SimBus:
     """The bus for a sim:// target ('' is the built-in bench), created on first use."""
-    key = str(Path(target).resolve()) if target else ""
+    key = str(Path(target).expanduser().resolve()) if target else ""
     with _BUSES_LOCK:
         bus = _BUSES.get(key)
         if bus is None:
-            bus = load_bus_file(Path(key)) if key else default_bus()
+            bus = load_bus_file(Path(key), name=target) if key else default_bus()
             _BUSES[key] = bus
         return bus
 

@@ -301,7 +301,6 @@ def test_status_return_level_decides_what_gets_a_reply(level, answered):
     }
     got = {name for name, packet in requests.items() if statuses(bus, packet)}
     assert got == answered
-    assert read_value(bus, 1, LED, 1) == 0  # the silent write did happen (then reboot cleared it)
 
 
 def test_silent_write_is_still_carried_out():

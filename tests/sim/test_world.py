@@ -54,18 +54,10 @@ def open_sim(target: str, query: str = "", baud: int = 57600, timeout: float = 0
     return serial.serial_for_url(url, baudrate=baud, timeout=timeout)
 
 
-def ask(port, packet, expect: int = 1):
-    """Write ``packet``; read until ``expect`` events or the port times out; return the events."""
+def ask(port, packet):
+    """Write ``packet`` and parse what is readable at once (timing=immediate: everything)."""
     port.write(encode(packet))
-    raw = b""
-    while True:
-        chunk = port.read(256)
-        if not chunk:
-            break
-        raw += chunk
-        if len(parse_all(raw)) >= expect and port.in_waiting == 0:
-            break
-    return parse_all(raw)
+    return parse_all(port.read(port.in_waiting))
 
 
 def frames(found):
@@ -210,6 +202,8 @@ def test_sim_init_refuses_to_overwrite_without_force(tmp_path):
         ("x:XM430-W350", "ID 'x' is not a number"),
         ("1:XM999", "unknown model 'XM999'"),
         ("1:XM430-W350@fast", "baud 'fast' is not a number"),
+        ("1:XM430-W350@inf", "baud must be a positive whole number"),
+        ("1:XM430-W350@", "bad --servo '1:XM430-W350@'"),
         ("1:XM430-W350@12345", "XM430-W350 cannot run at 12345 bps"),
         ("999:XM430-W350", "id 999 must be 0..252"),
     ],
@@ -246,7 +240,7 @@ def test_corrupt_one_gives_crc_failures_only():
 def test_noise_puts_garbage_before_a_good_packet():
     port = open_sim("", "noise=1.0&seed=5")
     for _ in range(10):
-        found = ask(port, b.ping(1), expect=2)
+        found = ask(port, b.ping(1))
         assert isinstance(found[0], BadFrame) and found[0].kind == GARBAGE
         assert [p.servo_id for p in frames(found)] == [1]
 
@@ -255,7 +249,7 @@ def test_silent_id_never_answers_and_the_others_do():
     port = open_sim("", "silent=2")
     assert ask(port, b.ping(2)) == []
     assert [p.servo_id for p in frames(ask(port, b.ping(1)))] == [1]
-    assert [p.servo_id for p in frames(ask(port, b.ping(0xFE), expect=2))] == [1]
+    assert [p.servo_id for p in frames(ask(port, b.ping(0xFE)))] == [1]
     assert frames(ask(port, b.write(2, LED, b"\x01"))) == []
     assert world.get_bus("").servos[1].memory[LED] == 1  # it still obeys: it only never speaks
 
@@ -276,7 +270,7 @@ def test_a_seed_repeats_the_same_faults():
         out = []
         for _ in range(30):
             port.write(encode(b.ping(1)))
-            out.append(port.read(64))
+            out.append(port.read(port.in_waiting))
         port.close()
         return out
 
@@ -334,9 +328,10 @@ def test_wire_timing_sync_read_second_reply_after_the_first(tmp_path):
 T14 = 14 * 10 / 57600  # a ping reply at 57600
 
 
-def _ping_bus(delays):
+def _ping_bus(delays, baud=57600):
     entries = [
-        {"id": servo_id, "model": "XM430-W350", "values": {"Return Delay Time": raw}} for servo_id, raw in delays.items()
+        {"id": servo_id, "model": "XM430-W350", "baud": baud, "values": {"Return Delay Time": raw}}
+        for servo_id, raw in delays.items()
     ]
     servos, ram = world.build_servos(entries, "test")
     return world.SimBus(servos, None, ram)
@@ -363,7 +358,7 @@ def test_3ms_each_id_answers_3ms_apart():
 
 
 def test_3ms_turns_wait_for_a_reply_still_on_the_line():
-    bus = _ping_bus({1: 0, 2: 0})
+    bus = _ping_bus({1: 0, 2: 0}, baud=9600)
     (t1, r1), (t2, _) = bus.transact(encode(b.ping(0xFE)), 9600, None, "3ms")  # a reply takes 14.6 ms
     assert t1 == pytest.approx(0.003)
     assert t2 == pytest.approx(t1 + len(r1) * 10 / 9600)
@@ -411,3 +406,43 @@ def test_corrupted_status_packet_gets_no_crc_error_reply():
     status = bytearray(encode(b.status(1, 0, b"")))
     status[-1] ^= 0xFF
     assert bus.transact(bytes(status), 57600) == []
+
+
+def test_eeprom_items_without_an_initial_value_persist_too(tmp_path):
+    from dxlcli.registry import get_registry
+
+    model = "PH54-200-S500-R"
+    item = get_registry().model(model).item("Indirect Address 1")
+    assert item.eeprom and item.initial is None  # the data has no out-of-the-box value for it
+    path = write_bus_file(tmp_path / "p.yaml", [{"id": 1, "model": model}])
+    bus = world.get_bus(str(path))
+    reply = parse_all(bus.transact(encode(b.write(1, item.address, struct.pack("<H", 600))), 57600)[0][1])
+    assert reply[0].packet.error == 0
+    world.forget_buses()
+    again = world.get_bus(str(path))
+    assert again.servos[0].get(item) == 600
+
+
+def test_saving_keeps_the_bus_file_mode(bench):
+    bench.chmod(0o640)
+    bus = world.get_bus(str(bench))
+    bus.transact(encode(b.write(1, TEMPERATURE_LIMIT, b"\x46")), 57600)
+    assert "Temperature Limit: 70" in bench.read_text()
+    assert bench.stat().st_mode & 0o777 == 0o640
+    assert [p.name for p in bench.parent.iterdir()] == ["bench.yaml"]  # no temporary file left
+
+
+def test_a_second_process_sees_eeprom_but_not_ram(bench):
+    import subprocess
+    import sys
+
+    port = open_sim(str(bench))
+    assert frames(ask(port, b.write(1, TEMPERATURE_LIMIT, b"\x46")))[0].error == 0
+    assert frames(ask(port, b.write(1, LED, b"\x01")))[0].error == 0
+    probe = (
+        "import sys; from pathlib import Path; from dxlcli.sim import world; "
+        "s = world.load_bus_file(Path(sys.argv[1])).servos[0]; print(s.memory[31], s.memory[65])"
+    )
+    done = subprocess.run([sys.executable, "-c", probe, str(bench)], capture_output=True, text=True, timeout=30)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.split() == ["70", "0"]

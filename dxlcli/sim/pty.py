@@ -1,0 +1,242 @@
+"""`dxl sim serve`: a SimBus behind a pseudo-terminal, for programs that open a tty.
+
+Any program that talks to a U2D2 by device path (ROBOTIS' dynamixel-sdk,
+a C++ tool, minicom) can open the pty's slave side. The server reads what
+the client writes from the master side, feeds it to the same SimBus that
+``sim://`` uses (``world.get_bus(target)``), and writes the replies back.
+
+The baud rate is the one the client set on its end of the terminal, read
+from the slave side at each request: the TCGETS2 ioctl (struct termios2,
+``c_ispeed``) sees the non-standard rates pyserial sets through
+TCSETS2/BOTHER; when it fails, ``termios.tcgetattr`` and the B* constants.
+Servos at another rate stay silent, as on a real bus.
+
+One ``select()`` with a timeout waits for requests and for the next reply to
+be due: no busy loop. Posix only. Imports sim.world and errors; never serial,
+click or rich.
+"""
+
+from __future__ import annotations
+
+import array
+import os
+import select
+import signal
+import sys
+import termios
+import time
+import tty
+from pathlib import Path
+from typing import Callable, List, Optional, Tuple
+
+from dxlcli.errors import InputError
+from dxlcli.sim.world import Faults, SimBus, wire_time
+
+# Linux asm-generic: _IOR('T', 0x2A, struct termios2), sizeof(struct termios2) == 44
+TCGETS2 = 0x802C542A
+TERMIOS2_WORDS = 11  # c_iflag c_oflag c_cflag c_lflag | c_line c_cc[19] | c_ispeed c_ospeed (as ints)
+ISPEED_WORD = 9
+OSPEED_WORD = 10
+IDLE_WAIT_S = 0.5  # select() timeout when nothing is due: wakes to notice a stop request
+READ_CHUNK = 4096
+
+# termios B* constant -> bits per second, for the tcgetattr fallback
+B_RATES = {
+    getattr(termios, name): int(name[1:])
+    for name in dir(termios)
+    if name.startswith("B") and name[1:].isdigit() and int(name[1:]) > 0
+}
+
+
+def termios2_speed(fd: int) -> Optional[int]:
+    """The input rate (bps) of the tty ``fd`` from TCGETS2, or None when the ioctl fails."""
+    import fcntl
+
+    buf = array.array("I", [0] * (TERMIOS2_WORDS + 5))  # spare room: the kernel writes 44 bytes
+    try:
+        fcntl.ioctl(fd, TCGETS2, buf, True)
+    except (OSError, ValueError):
+        return None
+    speed = buf[ISPEED_WORD] or buf[OSPEED_WORD]  # c_ispeed 0 means "same as output"
+    return int(speed) or None
+
+
+def tcgetattr_speed(fd: int) -> Optional[int]:
+    """The input rate (bps) of ``fd`` from tcgetattr's B* constant, or None (BOTHER, or no tty)."""
+    try:
+        attrs = termios.tcgetattr(fd)
+    except termios.error:
+        return None
+    return B_RATES.get(attrs[4]) or B_RATES.get(attrs[5])
+
+
+def tty_speed(fd: int) -> Optional[int]:
+    """The baud rate a client set on the terminal ``fd`` (TCGETS2, else tcgetattr)."""
+    return termios2_speed(fd) or tcgetattr_speed(fd)
+
+
+class PtyServer:
+    """A SimBus served on a new pseudo-terminal.
+
+    ``timing`` is "immediate" (replies written at once) or "wire" (each reply
+    written when its last byte would arrive on a real bus: the request at 10
+    bits a byte, then the offset ``SimBus.transact`` gives, then the reply's
+    own bytes), the same model as the ``sim://`` port.
+    """
+
+    def __init__(
+        self,
+        bus: SimBus,
+        *,
+        timing: str = "immediate",
+        stagger: str = "back-to-back",
+        faults: Optional[Faults] = None,
+        link: Optional[Path] = None,
+    ) -> None:
+        if timing not in ("immediate", "wire"):
+            raise InputError(f"timing {timing!r} is not one of immediate, wire")
+        self.bus = bus
+        self.timing = timing
+        self.stagger = stagger
+        self.faults = faults or Faults()
+        self.link = Path(link) if link is not None else None
+        self.master: Optional[int] = None
+        self.slave: Optional[int] = None
+        self._wake_r: Optional[int] = None
+        self._wake_w: Optional[int] = None
+        self.device: Optional[str] = None
+        self._pending: List[Tuple[float, bytes]] = []  # (when to write, bytes), sorted
+        self._stopping = False
+
+    # ------------------------------------------------------------ life cycle
+    def open(self) -> str:
+        """Create the pty (slave in raw mode) and the link; return the slave's path.
+
+        Raises:
+            InputError: the link path is taken by something that is not a symlink.
+        """
+        if self.link is not None and self.link.exists() and not self.link.is_symlink():
+            raise InputError(f"--link {self.link} exists and is not a symlink; remove it or choose another name")
+        self.master, self.slave = os.openpty()
+        self._wake_r, self._wake_w = os.pipe()  # stop() writes here, so select() returns at once
+        tty.setraw(self.slave)  # no echo, no line editing, no CR/LF translation: bytes pass as sent
+        self.device = os.ttyname(self.slave)
+        if self.link is not None:
+            # a stale link from a killed server is replaced: symlink to a temp name, then rename over
+            tmp = self.link.with_name(f".{self.link.name}.{os.getpid()}")
+            if tmp.is_symlink():
+                tmp.unlink()
+            os.symlink(self.device, tmp)
+            os.replace(tmp, self.link)
+        return self.device
+
+    def close(self) -> None:
+        """Remove the link (if it is still ours) and close the pty."""
+        if self.link is not None and self.link.is_symlink():
+            try:
+                if os.readlink(self.link) == self.device:
+                    self.link.unlink()
+            except OSError:
+                pass
+        for fd in (self.master, self.slave, self._wake_r, self._wake_w):
+            if fd is not None:
+                try:
+                    os.close(fd)
+                except OSError:
+                    pass
+        self.master = self.slave = self._wake_r = self._wake_w = None
+
+    def stop(self) -> None:
+        """Ask ``serve`` to return (from a signal handler or another thread)."""
+        self._stopping = True
+        if self._wake_w is not None:
+            try:
+                os.write(self._wake_w, b"x")
+            except OSError:
+                pass
+
+    def __enter__(self) -> "PtyServer":
+        if self.master is None:
+            self.open()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
+
+    # ------------------------------------------------------------ serving
+    def baud(self) -> Optional[int]:
+        """The rate the client has set, read now (it may change between requests)."""
+        assert self.slave is not None
+        return tty_speed(self.slave)
+
+    def serve(self, until: Optional[Callable[[], bool]] = None) -> None:
+        """Answer requests until ``stop()``, ``until()`` is true, or an interrupt.
+
+        KeyboardInterrupt is the caller's to catch; the pty stays open until ``close()``.
+        """
+        assert self.master is not None, "open() first"
+        while not self._stopping and not (until and until()):
+            wait = IDLE_WAIT_S
+            if self._pending:
+                wait = max(0.0, min(wait, self._pending[0][0] - time.monotonic()))
+            readable, _, _ = select.select([self.master, self._wake_r], [], [], wait)
+            if self.master in readable:
+                self._receive()
+            self._flush_due()
+
+    def _receive(self) -> None:
+        assert self.master is not None
+        try:
+            data = os.read(self.master, READ_CHUNK)
+        except OSError:  # EIO: no client has the slave open (we hold it, so rare)
+            time.sleep(0.01)
+            return
+        if not data:
+            return
+        arrived = time.monotonic()
+        baud = self.baud() or 0
+        replies = self.bus.transact(data, baud, self.faults, self.stagger)
+        request_end = arrived + (wire_time(len(data), baud) if self.timing == "wire" and baud else 0.0)
+        for offset, reply in replies:
+            due = arrived
+            if self.timing == "wire" and baud:
+                due = request_end + offset + wire_time(len(reply), baud)
+            self._pending.append((due, reply))
+        self._pending.sort(key=lambda pair: pair[0])
+
+    def _flush_due(self) -> None:
+        assert self.master is not None
+        now = time.monotonic()
+        while self._pending and self._pending[0][0] <= now:
+            _, reply = self._pending.pop(0)
+            view = memoryview(reply)
+            while view:
+                try:
+                    written = os.write(self.master, view)
+                except BlockingIOError:
+                    select.select([], [self.master], [], IDLE_WAIT_S)
+                    continue
+                view = view[written:]
+
+
+def run(server: PtyServer, announce: Callable[[str], None]) -> None:
+    """Open ``server``, hand its device path to ``announce``, serve until Ctrl-C or SIGTERM.
+
+    SIGTERM is turned into KeyboardInterrupt so both leave through one path: the
+    link is removed and the pty closed before returning.
+    """
+
+    def on_term(signum: int, frame: object) -> None:
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, on_term) if sys.platform != "win32" else None
+    try:
+        try:
+            with server:
+                announce(server.device or "")
+                server.serve()
+        except KeyboardInterrupt:  # at any moment, even while announcing or closing: a clean stop
+            server.close()
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
