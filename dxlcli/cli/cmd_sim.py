@@ -2,8 +2,7 @@
 
 `init` writes a starting bus file; `serve` puts a bus behind a pseudo-terminal
 so any program (the official dynamixel-sdk, too) can open it like a U2D2.
-Imports only click at module level: yaml, registry and sim load when a
-command runs. The logic lives in dxlcli.sim.world and dxlcli.sim.pty.
+Imports only click at module level; the logic is dxlcli.ops.simulator.
 """
 
 from __future__ import annotations
@@ -41,14 +40,9 @@ def init(path: str, servos: Tuple[str, ...], force: bool) -> None:
       dxl sim init bench.yaml
       dxl sim init arm.yaml --servo 1:XM430-W350 --servo 2:XM430-W350@1M --force
     """
-    from pathlib import Path
+    from dxlcli.ops.simulator import init_bench
 
-    from dxlcli.sim import world
-
-    entries = [world.parse_servo_spec(spec) for spec in servos]
-    bus = world.init_bus_file(Path(path), entries or None, force=force, labels=[f"--servo {s}" for s in servos])
-    summary = ", ".join(f"ID {s.servo_id} {s.table.model} @ {s.baud}" for s in bus.servos)
-    click.echo(f"wrote {path}: {summary}")
+    click.echo(f"wrote {path}: {', '.join(init_bench(path, servos, force))}")
 
 
 @sim.command("serve")
@@ -77,28 +71,15 @@ def serve(path: Optional[str], link: Optional[str], timing: str, stagger: str, d
       dxl sim serve bench.yaml --link /tmp/ttyDXL
       dxl sim serve --timing wire --drop 0.05 --seed 1
     """
-    import random
     import sys
-    from pathlib import Path
 
-    from dxlcli.errors import InputError
-    from dxlcli.sim import pty, world
+    from dxlcli.ops.simulator import serve_bench
 
-    silent_ids = set()
-    for text in silent:
-        for part in text.split(","):
-            if not part.strip().isdigit() or not 0 <= int(part) <= 252:
-                raise InputError(f"bad --silent {text!r}; give IDs 0..252, e.g. --silent 3 or --silent 3,4")
-            silent_ids.add(int(part))
-    bus = world.get_bus(path or "")
-    faults = world.Faults(drop=drop, corrupt=corrupt, noise=noise, silent=silent_ids, rng=random.Random(seed))
-    server = pty.PtyServer(bus, timing=timing, stagger=stagger, faults=faults, link=Path(link) if link else None)
-
-    def announce(device: str) -> None:
+    def announce(device: str, count: int) -> None:
         click.echo(device)
         sys.stdout.flush()
         where = f"bus file {path}" if path else "the built-in bench"
         via = f" (link {link})" if link else ""
-        click.echo(f"serving {len(bus.servos)} servos from {where} on {device}{via}; Ctrl-C to stop", err=True)
+        click.echo(f"serving {count} servos from {where} on {device}{via}; Ctrl-C to stop", err=True)
 
-    pty.run(server, announce)
+    serve_bench(path, link, announce, timing=timing, stagger=stagger, drop=drop, corrupt=corrupt, noise=noise, silent=silent, seed=seed)

@@ -1,0 +1,94 @@
+"""The import rule: errors <- protocol <- registry <- {capture, bus, sim} <- ops <- cli.
+
+protocol uses only the standard library; bus never imports registry, and meets
+the simulator only through its URL registration; ops never imports click or
+rich; cli reaches the rest only through ops, registry and errors.
+"""
+
+import ast
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+PACKAGE = Path(__file__).resolve().parents[1] / "dxlcli"
+
+# layer -> (dxlcli layers it may import, third-party top-level modules it may import)
+RULES = {
+    "errors": (set(), set()),
+    "protocol": ({"errors", "protocol"}, set()),
+    "registry": ({"errors", "registry"}, {"yaml"}),
+    "capture": ({"errors", "protocol", "capture"}, set()),
+    "bus": ({"errors", "protocol", "bus", "sim.__init__"}, {"serial"}),
+    "sim": ({"errors", "protocol", "registry", "sim"}, {"serial", "yaml"}),
+    "ops": ({"errors", "protocol", "registry", "capture", "bus", "sim", "ops"}, {"yaml", "serial"}),
+    "cli": ({"errors", "ops", "registry", "cli", "version"}, {"click", "rich", "serial"}),
+}
+def is_stdlib(top: str) -> bool:
+    names = getattr(sys, "stdlib_module_names", None)  # Python 3.10+
+    if names is not None:
+        return top in names
+    import importlib.util
+    import sysconfig
+
+    if top in sys.builtin_module_names:
+        return True
+    spec = importlib.util.find_spec(top)
+    origin = (spec.origin or "") if spec else ""
+    return origin.startswith(sysconfig.get_paths()["stdlib"]) and "site-packages" not in origin
+
+
+def layer_of(path: Path) -> str:
+    parts = path.relative_to(PACKAGE).parts
+    return parts[0][:-3] if parts[0].endswith(".py") else parts[0]
+
+
+def imports(path: Path):
+    tree = ast.parse(path.read_text(), str(path))
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            for alias in node.names:
+                yield alias.name, node.lineno
+        elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
+            if node.module == "dxlcli.sim" and [a.name for a in node.names] == ["register"]:
+                yield "dxlcli.sim.__init__", node.lineno
+            elif node.module == "dxlcli" and [a.name for a in node.names] == ["__version__"]:
+                yield "dxlcli.version", node.lineno
+            else:
+                yield node.module, node.lineno
+
+
+MODULES = sorted(p for p in PACKAGE.rglob("*.py") if p.parent != PACKAGE or p.name == "errors.py")
+
+
+@pytest.mark.parametrize("path", MODULES, ids=[str(p.relative_to(PACKAGE)) for p in MODULES])
+def test_module_respects_the_import_rule(path):
+    layer = layer_of(path)
+    allowed_layers, allowed_third = RULES[layer]
+    for name, line in imports(path):
+        top = name.split(".")[0]
+        where = f"{path.relative_to(PACKAGE)}:{line} imports {name}"
+        if top == "dxlcli":
+            target = name.split(".", 1)[1] if "." in name else "version"
+            target_layer = target if target in allowed_layers else target.split(".")[0]
+            assert target in allowed_layers or target_layer in allowed_layers, where
+        elif top == "__future__" or is_stdlib(top):
+            continue
+        else:
+            assert top in allowed_third, where
+
+
+@pytest.mark.parametrize(
+    "module,forbidden",
+    [
+        ("dxlcli.protocol", ("serial", "click", "rich", "yaml")),
+        ("dxlcli.registry", ("serial", "click", "rich", "yaml")),  # yaml only once a table is loaded
+        ("dxlcli.cli", ("serial", "rich", "yaml", "dxlcli.protocol", "dxlcli.bus")),
+        ("dxlcli.ops.scan", ("click", "rich")),
+    ],
+)
+def test_importing_a_layer_loads_nothing_heavier(module, forbidden):
+    code = f"import sys, {module}; print([m for m in {list(forbidden)!r} if m in sys.modules])"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.stdout.strip() == "[]", out.stderr
