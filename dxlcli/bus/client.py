@@ -136,10 +136,29 @@ class Bus:
         if self.on_traffic:
             self.on_traffic("tx", wire)
 
+    def _final_events(self, parser: StreamParser) -> List[Any]:
+        """The deadline has passed: take what already arrived, then end the stream.
+
+        A process woken late (a loaded machine) must not throw away a reply
+        that is sitting in the port's buffer.
+        """
+        events: List[Any] = []
+        try:
+            waiting = self.port.in_waiting
+            if waiting:
+                self.port.timeout = 0
+                chunk = self.port.read(waiting)
+                if chunk and self.on_traffic:
+                    self.on_traffic("rx", chunk)
+                events = parser.feed(chunk)
+        except Exception as error:
+            raise PortError(f"port {self.url} failed while receiving: {error}; is the adapter still plugged in?") from error
+        return events + parser.close()
+
     def _read_events(self, parser: StreamParser, deadline: float) -> List[Any]:
         remaining = deadline - time.monotonic()
         if remaining <= 0:
-            return parser.close()
+            return self._final_events(parser)
         try:
             self.port.timeout = remaining
             want = max(parser.wanted(), self.port.in_waiting)
@@ -156,7 +175,7 @@ class Bus:
         bad: List[BadFrame] = []
         while not done():
             if time.monotonic() >= deadline:
-                events = parser.close()
+                events = self._final_events(parser)
             else:
                 events = self._read_events(parser, deadline)
             for event in events:
@@ -312,7 +331,7 @@ class Bus:
             now = time.monotonic()
             deadline = window_end if quiet_s is None else min(window_end, last_activity + quiet_s)
             if now >= deadline:
-                events = parser.close()
+                events = self._final_events(parser)
             else:
                 before = parser.buffered
                 events = self._read_events(parser, deadline)
@@ -413,7 +432,7 @@ class Bus:
         parser = StreamParser(max_length=4096)
         bad: List[BadFrame] = []
         while not out:
-            events = parser.close() if time.monotonic() >= deadline else self._read_events(parser, deadline)
+            events = self._final_events(parser) if time.monotonic() >= deadline else self._read_events(parser, deadline)
             for event in events:
                 if isinstance(event, BadFrame):
                     bad.append(event)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import List, Optional
+from typing import List, Optional, Union
 
 import click
 
@@ -16,7 +16,7 @@ from dxlcli.cli.types import IdList
 @click.option("--area", type=click.Choice(["eeprom", "ram"]), default=None, help="Only one memory area.")
 @click.option("--format", "fmt", type=click.Choice(["table", "yaml", "json"]), default=None, help="Output format (default table; --json means json).")
 @common_options
-def dump(ids: Optional[List[int]], area: Optional[str], fmt: Optional[str]) -> None:
+def dump(ids: Union[List[int], str], area: Optional[str], fmt: Optional[str]) -> None:
     """The whole control table of each ID, in as few reads as possible.
 
     Every item named and decoded (baud code as a rate, operating mode by name,
@@ -35,7 +35,7 @@ def dump(ids: Optional[List[int]], area: Optional[str], fmt: Optional[str]) -> N
 
     settings = app()
     session = settings.session()
-    if ids is None:
+    if ids == "all":
         bus = session.bus
         found = bus.broadcast_ping(broadcast_window(252, bus.baud, bus.latency_s))
         ids = sorted(found.replies)

@@ -88,19 +88,24 @@ def common_options(function: Callable) -> Callable:
 
 
 def confirm(question: str) -> None:
-    """Ask on the terminal unless --yes; a "no" or no answer changes nothing.
+    """Ask on stderr and read one line of stdin, unless --yes; anything but yes changes nothing.
+
+    Read by hand rather than with click.confirm, whose end-of-input handling
+    differs between click versions: here a closed stdin always refuses.
 
     Raises:
-        DxlError (exit 1): declined. InputError (exit 2): no one to ask.
+        DxlError (exit 1): declined. InputError (exit 2): no one to ask (stdin closed).
     """
+    import sys
+
     from dxlcli.errors import DxlError, InputError
 
     if app().yes:
         return
-    try:
-        answer = click.confirm(question, default=False, err=True)
-    except click.exceptions.Abort:
+    click.echo(f"{question} [y/N]: ", nl=False, err=True)
+    line = sys.stdin.readline()
+    if not line:
         click.echo(err=True)  # end the unanswered prompt's line
-        raise InputError("no confirmation (stdin closed): nothing was changed; add --yes to run without asking") from None
-    if not answer:
+        raise InputError("no confirmation (stdin closed): nothing was changed; add --yes to run without asking")
+    if line.strip().lower() not in ("y", "yes"):
         raise DxlError("not confirmed: nothing was changed")

@@ -120,11 +120,13 @@ class IdList(click.ParamType):
     def convert(self, value: Any, param: Optional[click.Parameter], ctx: Optional[click.Context]) -> Any:
         if isinstance(value, list) or value is None:
             return value
+        if self.allow_all and str(value).strip().lower() == "all":
+            return "all"  # not None: click 8.1 would take None for a missing argument
         from dxlcli.errors import InputError
         from dxlcli.ops.targets import parse_ids
 
         try:
-            return parse_ids(value, allow_all=self.allow_all)
+            return parse_ids(value)
         except InputError as error:
             self.fail(str(error), param, ctx)
 
