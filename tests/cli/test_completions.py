@@ -15,6 +15,9 @@ import make_completions  # noqa: E402
 @pytest.mark.parametrize("shell", ["bash", "zsh", "fish"])
 def test_shipped_script_is_what_click_generates(shell):
     shipped = (ROOT / "completions" / f"dxl.{shell}").read_text()
+    made_with = shipped.splitlines()[0].rsplit(" ", 1)[-1]
+    if made_with.split(".")[:2] != make_completions.click_version().split(".")[:2]:
+        pytest.skip(f"shipped scripts come from click {made_with}; this is click {make_completions.click_version()}")
     assert shipped == make_completions.source(shell), "run: python tools/make_completions.py"
 
 
