@@ -29,7 +29,11 @@ def status(servo_id: int, error: int = 0, params: bytes = b"") -> bytes:
 
 
 def find_status_packets(data: bytes) -> List[Tuple[int, int]]:
-    """(ID, error) of every well-formed 1.0 status packet in ``data`` (2.0 packets are not mistaken for them)."""
+    """(ID, error) of every well-formed 1.0 packet in ``data`` (2.0 packets are not mistaken for them).
+
+    The byte after the length is the error of a status packet, or the
+    instruction of an instruction packet: the caller knows which it expects.
+    """
     found = []
     at = data.find(b"\xff\xff")
     while 0 <= at and at + 6 <= len(data):

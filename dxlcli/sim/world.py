@@ -38,6 +38,7 @@ from dxlcli.protocol.parser import BAD_CRC
 from dxlcli.registry import get_registry
 from dxlcli.sim.servo import CRC_ERROR, Response, SimServo
 
+DEFAULT_PROTOCOL1_DELAY_S = 0.0005  # 1.0 firmware's default Return Delay Time (250 x 2 us)
 MAX_BUS_FILE_BYTES = 1 << 20
 STAGGER_MODELS = ("back-to-back", "slot", "3ms")
 STAGGER_3MS_S = 0.003
@@ -105,13 +106,32 @@ def collide(replies: Sequence[bytes]) -> bytes:
     return bytes(out)
 
 
+@dataclass
+class Protocol1Device:
+    """A device left on Protocol 1.0 firmware: it answers only a 1.0 ping, to its ID at its rate."""
+
+    servo_id: int
+    model_number: int
+    baud: int
+
+    def to_document(self) -> Dict[str, Any]:
+        return {"id": self.servo_id, "model_number": self.model_number, "baud": self.baud}
+
+
 class SimBus:
     """The servos on one simulated bus."""
 
-    def __init__(self, servos: List[SimServo], path: Optional[Path] = None, ram_values: Optional[List[Dict[str, int]]] = None) -> None:
+    def __init__(
+        self,
+        servos: List[SimServo],
+        path: Optional[Path] = None,
+        ram_values: Optional[List[Dict[str, int]]] = None,
+        protocol1: Optional[List[Protocol1Device]] = None,
+    ) -> None:
         self.servos = servos
         self.path = path
         self.ram_values = ram_values or [{} for _ in servos]
+        self.protocol1 = protocol1 or []
         self.clock: Callable[[], float] = time.monotonic
         self.lock = threading.Lock()
         self._parser = StreamParser(max_length=4096)
@@ -125,8 +145,23 @@ class SimBus:
             before = self._eeprom_snapshot() if self.path is not None else None
             for event in self._parser.feed(data):
                 out += self._dispatch(event, baud, faults, stagger)
+            if self.protocol1:
+                out += self._protocol1_replies(data, baud)
             if before is not None and self._eeprom_snapshot() != before:
                 self.save()
+        return out
+
+    def _protocol1_replies(self, data: bytes, baud: int) -> List[Tuple[float, bytes]]:
+        """1.0 devices answer a 1.0 ping to their ID (not a broadcast one, as 1.0 firmware does)."""
+        from dxlcli.protocol import protocol1
+
+        out: List[Tuple[float, bytes]] = []
+        for servo_id, instruction in protocol1.find_status_packets(data):
+            if instruction != protocol1.PING:
+                continue
+            for device in self.protocol1:
+                if device.servo_id == servo_id and device.baud == baud:
+                    out.append((DEFAULT_PROTOCOL1_DELAY_S, protocol1.status(servo_id)))
         return out
 
     def reset_parser(self) -> None:
@@ -320,7 +355,10 @@ class SimBus:
             if servo.ignore_writes:
                 entry["ignore_writes"] = True
             servos.append(entry)
-        return {"servos": servos}
+        document: Dict[str, Any] = {"servos": servos}
+        if self.protocol1:
+            document["protocol1"] = [device.to_document() for device in self.protocol1]
+        return document
 
     def save(self) -> None:
         """Write the bus file atomically (a crash never leaves half a file)."""
@@ -406,7 +444,26 @@ def load_bus_file(path: Path, *, name: Optional[str] = None) -> SimBus:
     if not isinstance(doc, dict) or not isinstance(doc.get("servos"), list):
         raise InputError(f"bus file {shown}: expected a mapping with a 'servos' list")
     servos, ram = build_servos(doc["servos"], f"bus file {shown}")
-    return SimBus(servos, path, ram)
+    return SimBus(servos, path, ram, build_protocol1(doc.get("protocol1") or [], f"bus file {shown}"))
+
+
+def build_protocol1(entries: Any, where: str) -> List[Protocol1Device]:
+    """Protocol 1.0 devices from a bus file's ``protocol1`` list of ``{id, model_number, baud}``.
+
+    Raises:
+        InputError: not a list of such mappings.
+    """
+    if not isinstance(entries, list):
+        raise InputError(f"{where}: protocol1 must be a list of {{id, model_number, baud}}")
+    devices = []
+    for index, entry in enumerate(entries):
+        if not isinstance(entry, dict) or not isinstance(entry.get("id"), int) or not 0 <= entry["id"] <= 253:
+            raise InputError(f"{where}: protocol1[{index}] needs an 'id' 0..253 (and model_number, baud)")
+        try:
+            devices.append(Protocol1Device(entry["id"], int(entry.get("model_number", 12)), int(entry.get("baud", 1000000))))
+        except (TypeError, ValueError):
+            raise InputError(f"{where}: protocol1[{index}]: model_number and baud must be numbers") from None
+    return devices
 
 
 def parse_servo_spec(spec: str) -> Dict[str, Any]:

@@ -216,3 +216,22 @@ def test_doctor_empty_bus(tmp_path, dxl):
 def test_doctor_missing_port(dxl):
     result = dxl("doctor", port="/dev/ttyNOPE0")
     assert result.exit_code == 1 and "does not exist" in result.stdout
+
+
+def test_doctor_finds_a_protocol_1_device(tmp_path, dxl):
+    bus = tmp_path / "mixed.yaml"
+    bus.write_text("servos:\n  - {id: 1, model: XM430-W350}\nprotocol1:\n  - {id: 3, model_number: 12, baud: 57600}\n")
+    result = dxl("doctor", "--rates", "57600,1M", "--ids", "0-5", "--json", port=f"sim://{bus}")
+    assert result.exit_code == 1
+    findings = [f for f in json.loads(result.stdout)["findings"] if f["check"] == "protocol"]
+    assert findings[0]["finding"] == "Protocol 1.0 device(s): ID 3 at 57600 bps; dxlcli speaks Protocol 2.0"
+
+
+def test_reset_backup_is_what_restore_reads(dxl, tmp_path):
+    dxl("write", "2", "Return Delay Time", "17")
+    backup = tmp_path / "b2.yaml"
+    assert dxl("reset", "2", "--keep", "id-baud", "--backup", str(backup), "--yes").exit_code == 0
+    assert dxl.json("read", "2", "Return Delay Time")[0]["value"] == 250
+    restored = dxl.json("restore", str(backup))
+    assert restored[0]["changes"][0]["item"] == "Return Delay Time" and restored[0]["changes"][0]["new"] == 17
+    assert dxl.json("read", "2", "Return Delay Time")[0]["value"] == 17
