@@ -12,7 +12,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.ops.session import Session
 from dxlcli.ops.values import meaning
-from dxlcli.registry import ControlTable, Item, from_bytes, to_unit
+from dxlcli.registry import Item, from_bytes, to_unit
 
 MAX_GAP = 32  # bytes of reserved space worth reading through rather than starting a new read
 MAX_SPAN = 1024  # bytes per read; keeps every status packet well inside adapters' buffers

@@ -14,34 +14,15 @@ from __future__ import annotations
 from typing import Any, Callable, Dict, List, Optional, Sequence
 
 from dxlcli.bus import PingReply
-from dxlcli.errors import DxlError, InputError, NoReplyError, VerifyError
+from dxlcli.errors import InputError, NoReplyError, VerifyError
+from dxlcli.ops.changes import torque_back_on, torque_off_if_on
 from dxlcli.ops.scan import broadcast_window
 from dxlcli.ops.session import Session
 from dxlcli.ops.targets import MAX_ID, format_baud
 from dxlcli.protocol import builders
-from dxlcli.registry import ControlTable, from_bytes
 
 Note = Callable[[str], None]
 ADAPTER_SAFE_MAX = 4_500_000  # above this many USB adapters cannot follow (U2D2 tops out at 6 Mbps)
-
-
-def _torque_off(session: Session, servo_id: int, table: ControlTable, note: Note) -> bool:
-    """Turn torque off when on; True when it was on."""
-    torque = table.role("torque")
-    if torque is None:
-        return False
-    if not from_bytes(torque, session.bus.read(servo_id, torque.address, torque.size)):
-        return False
-    session.bus.write(servo_id, torque.address, b"\x00")
-    note(f"ID {servo_id}: torque was on; turned it off to change EEPROM")
-    return True
-
-
-def _torque_on(session: Session, servo_id: int, table: ControlTable, note: Note) -> None:
-    torque = table.role("torque")
-    if torque is not None:
-        session.bus.write(servo_id, torque.address, b"\x01")
-        note(f"ID {servo_id}: torque back on")
 
 
 def taken_ids(session: Session) -> Dict[int, PingReply]:
@@ -85,7 +66,7 @@ def set_id(session: Session, old: int, new: Optional[int], *, assign_next: bool 
     if other is not None:
         holder = session.remember(other).model
         raise InputError(f"ID {new} is taken on this bus ({holder} answered); choose another ID, or --assign-next")
-    torque_was_on = _torque_off(session, old, table, note)
+    torque_was_on = torque_off_if_on(session, old, table, note)
     id_item = table.role("id")
     status = bus.exchange_any(builders.write(old, id_item.address, bytes((new,))), [new, old])
     if status is not None and status.error_number:
@@ -109,7 +90,7 @@ def set_id(session: Session, old: int, new: Optional[int], *, assign_next: bool 
         raise VerifyError(f"ID {old} still answers after the change: two servos shared ID {old}; run 'dxl doctor'")
     session.remember(reply)
     if torque_was_on:
-        _torque_on(session, new, table, note)
+        torque_back_on(session, new, table, note)
     return {"old_id": old, "new_id": new, "model": table.model, "model_number": info.model_number, "torque_was_on": torque_was_on, "verified": True}
 
 
@@ -164,7 +145,7 @@ def set_baud(session: Session, servo_ids: Sequence[int], rate: int, *, note: Not
         plan.append((servo_id, table, table.baud_code(rate), session.info(servo_id).model_number))
     torque: Dict[int, bool] = {}
     for servo_id, table, code, _ in plan:
-        torque[servo_id] = _torque_off(session, servo_id, table, note)
+        torque[servo_id] = torque_off_if_on(session, servo_id, table, note)
         baud_item = table.role("baud")
         status = bus.exchange_any(builders.write(servo_id, baud_item.address, bytes((code,))), [servo_id])
         if status is not None and status.error_number:
@@ -192,6 +173,6 @@ def set_baud(session: Session, servo_ids: Sequence[int], rate: int, *, note: Not
         if reply.model_number != model_number:
             raise VerifyError(f"at {format_baud(rate)} ID {servo_id} answers as model {reply.model_number}, not {model_number}: another servo shares the ID")
         if torque[servo_id]:
-            _torque_on(session, servo_id, table, note)
+            torque_back_on(session, servo_id, table, note)
         results.append({"id": servo_id, "model": table.model, "old_baud": old_rate, "baud": rate, "baud_code": code, "torque_was_on": torque[servo_id], "verified": True})
     return results

@@ -15,12 +15,13 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional
 
-from dxlcli.errors import DeviceError, DxlError, NoReplyError, VerifyError
+from dxlcli.errors import DeviceError, DxlError, NoReplyError
+from dxlcli.ops.changes import torque_back_on, torque_off_if_on, write_verified
 from dxlcli.ops.identity import set_baud, set_id
 from dxlcli.ops.plan import Plan, PlannedServo
 from dxlcli.ops.session import Session
 from dxlcli.ops.targets import format_baud
-from dxlcli.registry import from_bytes, to_bytes
+from dxlcli.registry import from_bytes
 
 Note = Callable[[str], None]
 
@@ -77,25 +78,17 @@ def _write(session: Session, planned: PlannedServo, report: ServoReport, target_
     item_changes = [c for c in report.changes if c["item"] in by_name]
     torque = table.role("torque")
     plan_sets_torque = torque is not None and torque.name in by_name
-    torque_on = False
-    if torque is not None and any(c["area"] == "EEPROM" for c in item_changes):
-        torque_on = bool(from_bytes(torque, bus.read(servo_id, torque.address, torque.size)))
-        if torque_on:
-            bus.write(servo_id, torque.address, b"\x00")
-            note(f"ID {servo_id}: torque off to change EEPROM")
+    torque_was_on = any(c["area"] == "EEPROM" for c in item_changes) and torque_off_if_on(session, servo_id, table, note)
+    # EEPROM first (torque is off), then RAM, Torque Enable itself last
     ordered = sorted(item_changes, key=lambda c: (c["area"] != "EEPROM", c["item"] == (torque.name if torque else None), by_name[c["item"]].item.address))
     try:
         for change in ordered:
             entry = by_name[change["item"]]
-            bus.write(servo_id, entry.item.address, to_bytes(entry.item, entry.value))
-            back = from_bytes(entry.item, bus.read(servo_id, entry.item.address, entry.item.size)) if entry.item.readable else entry.value
-            change["verified"] = back == entry.value
-            if back != entry.value:
-                raise VerifyError(f"ID {servo_id}: wrote {entry.item.name} = {entry.value} but it reads back {back}")
+            write_verified(session, servo_id, entry.item, entry.value)
+            change["verified"] = True
     finally:
-        if torque_on and not plan_sets_torque:
-            bus.write(servo_id, torque.address, b"\x01")
-            note(f"ID {servo_id}: torque back on")
+        if torque_was_on and not plan_sets_torque:
+            torque_back_on(session, servo_id, table, note)
     if report.baud_found != target_baud:
         set_baud(session, [servo_id], target_baud, note=note)
         report.changes[-1]["verified"] = True

@@ -5,12 +5,13 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional
 
-from dxlcli.errors import DeviceError, InputError, VerifyError
+from dxlcli.errors import DeviceError, InputError
+from dxlcli.ops.changes import torque_back_on, torque_off_if_on, write_verified
 from dxlcli.ops.dump import dump_servo
 from dxlcli.ops.identity import set_baud
 from dxlcli.ops.session import Session
 from dxlcli.ops.yamlfile import load_with_lines, read_text
-from dxlcli.registry import ControlTable, from_bytes, get_registry, to_bytes
+from dxlcli.registry import from_bytes
 
 Note = Callable[[str], None]
 # RAM items that make the servo move or hold: never written from a backup
@@ -61,7 +62,7 @@ def restore_servo(session: Session, saved: Dict[str, Any], *, servo_id: Optional
         raise DeviceError(f"ID {target} is {info.model} (model {info.model_number}); the dump is of model {saved['model_number']} ({saved.get('model')}); nothing was written")
     items = _json_items(saved)
     bus = session.bus
-    baud_item, id_item, torque = table.role("baud"), table.role("id"), table.role("torque")
+    baud_item, id_item = table.role("baud"), table.role("id")
     changes: List[Dict[str, Any]] = []
     wanted_baud: Optional[int] = None
     for name, value in items.items():
@@ -80,23 +81,14 @@ def restore_servo(session: Session, saved: Dict[str, Any], *, servo_id: Optional
         current = from_bytes(item, bus.read(target, item.address, item.size))
         if current != value:
             changes.append({"item": item.name, "old": current, "new": int(value), "area": item.area, "verified": None, "_item": item})
-    torque_on = False
-    if torque is not None and any(c["area"] == "EEPROM" for c in changes):
-        torque_on = bool(from_bytes(torque, bus.read(target, torque.address, torque.size)))
-        if torque_on:
-            bus.write(target, torque.address, b"\x00")
-            note(f"ID {target}: torque off to restore EEPROM")
+    torque_was_on = any(c["area"] == "EEPROM" for c in changes) and torque_off_if_on(session, target, table, note)
     try:
         for change in changes:
-            item = change.pop("_item")
-            bus.write(target, item.address, to_bytes(item, change["new"]))
-            back = from_bytes(item, bus.read(target, item.address, item.size))
-            change["verified"] = back == change["new"]
-            if back != change["new"]:
-                raise VerifyError(f"ID {target}: restored {item.name} = {change['new']} but it reads back {back}")
+            write_verified(session, target, change.pop("_item"), change["new"], verb="restored")
+            change["verified"] = True
     finally:
-        if torque_on:
-            bus.write(target, torque.address, b"\x01")
+        if torque_was_on:
+            torque_back_on(session, target, table, note)
     if wanted_baud is not None:
         old = bus.baud
         set_baud(session, [target], wanted_baud, note=note)

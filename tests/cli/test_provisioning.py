@@ -70,7 +70,7 @@ def test_apply_turns_torque_off_for_eeprom_and_restores_it(dxl, plan):
     dxl("torque", "1", "on")
     result = dxl("apply", str(plan))
     assert result.exit_code == 0
-    assert "ID 1: torque off to change EEPROM" in stderr_of(result)
+    assert "ID 1: torque was on; turned it off to change EEPROM" in stderr_of(result)
     assert dxl.json("read", "1", "Torque Enable", "Max Position Limit")[0]["value"] == 1
 
 
