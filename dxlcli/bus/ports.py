@@ -13,7 +13,7 @@ import glob
 import os
 import sys
 from dataclasses import dataclass
-from typing import Any, List, Optional
+from typing import Any, Dict, List, Optional
 
 from dxlcli.errors import InputError, PortError
 
@@ -38,16 +38,30 @@ def _register_sim() -> None:
 def open_port(url: str, baud: int, *, exclusive: bool = True) -> Any:
     """Open ``url`` at ``baud`` bps, non-blocking reads (the Bus sets timeouts).
 
+    A device path is opened exclusively on posix: pyserial's
+    ``flock(LOCK_EX | LOCK_NB)``, which holds on a pty as on a USB adapter,
+    so a second dxl is refused ("busy"), never interleaved. (Not TIOCEXCL:
+    it outlives our close while another opener, such as ``dxl sim serve``,
+    keeps the tty open, and would then lock out the next dxl.)
+    ``rfc2217://`` gets ``Rfc2217Port`` (see ``rfc2217_class``).
+
     Raises:
         PortError: missing, busy, not permitted, or the rate is refused; with what to do.
     """
     import serial
 
     _register_sim()
-    kwargs = {"baudrate": baud, "timeout": 0, "write_timeout": 1.0}
-    if exclusive and "://" not in url and os.name == "posix":
+    kwargs: Dict[str, Any] = {"baudrate": baud, "timeout": 0, "write_timeout": 1.0}
+    local = "://" not in url and os.name == "posix"
+    if exclusive and local:
         kwargs["exclusive"] = True  # a second dxl on the same adapter is refused, never interleaved
     try:
+        if url.lower().startswith("rfc2217://"):
+            kwargs["write_timeout"] = None  # pyserial's RFC 2217 client refuses any write timeout
+            port = rfc2217_class()(None, **kwargs)
+            port.port = url
+            port.open()
+            return port
         return serial.serial_for_url(url, **kwargs)
     except serial.SerialException as error:
         raise port_error(url, baud, error) from error
@@ -55,6 +69,149 @@ def open_port(url: str, baud: int, *, exclusive: bool = True) -> Any:
         raise PortError(f"cannot open {url} at {baud} bps: {error}") from error
     except OSError as error:
         raise port_error(url, baud, error) from error
+    except NotImplementedError as error:  # a URL handler lacking a setting we ask for
+        raise PortError(f"cannot open {url} at {baud} bps: {error}") from error
+
+
+_RFC2217_CLASS: Any = None
+RFC2217_POLL_S = 0.001  # how often to look for the server's acknowledgement (pyserial: 50 ms)
+
+
+def rfc2217_class() -> Any:
+    """``Rfc2217Port``: pyserial's RFC 2217 client with waits sized for a servo bus.
+
+    pyserial 3.5's client (``serial/rfc2217.py``) renegotiates every port
+    setting (rate, data bits, parity, stop bits, flow control) whenever
+    ``timeout`` is set, and the Bus sets it before every read; each answer is
+    looked for only every 50 ms, and ``reset_input_buffer`` (a PURGE, before
+    every request) waits the same. That made every DYNAMIXEL exchange take
+    over 100 ms. Here a timeout is only a local setting (reads wait on the
+    local queue), the settings go to the server only when they change, and
+    acknowledgements are polled every millisecond, within the same bound
+    (``?timeout=S`` in the URL, 3 s by default). Built on first use, keeping
+    serial out of import time.
+    """
+    global _RFC2217_CLASS
+    if _RFC2217_CLASS is not None:
+        return _RFC2217_CLASS
+    import struct
+    import threading
+    import time
+    import warnings
+
+    from serial import rfc2217
+    from serial.serialutil import SerialBase, SerialException
+
+    def await_answers(port: Any, items: List[Any], what: str) -> None:
+        deadline = time.monotonic() + port._network_timeout
+        while True:
+            if all(item.active for item in items):  # raises ValueError when the server refused
+                return
+            if port._thread is None or not port._thread.is_alive():
+                raise SerialException(f"the RFC 2217 server hung up before it acknowledged {what}")
+            if time.monotonic() >= deadline:
+                raise SerialException(f"the RFC 2217 server did not acknowledge {what} within {port._network_timeout:g} s")
+            time.sleep(RFC2217_POLL_S)
+
+    modem_lines = {
+        rfc2217.SET_CONTROL_DTR_ON, rfc2217.SET_CONTROL_DTR_OFF, rfc2217.SET_CONTROL_RTS_ON, rfc2217.SET_CONTROL_RTS_OFF,
+    }
+
+    class Rfc2217Port(rfc2217.Serial):
+        """RFC 2217 client: settings sent when they change, answers polled every millisecond."""
+
+        _sent_settings: Optional[tuple] = None
+        _sent_flow: Optional[bytes] = None
+
+        def _set_timeout(self, timeout: Optional[float]) -> None:
+            if timeout is not None and timeout < 0:
+                raise ValueError(f"Not a valid timeout: {timeout!r}")
+            self._timeout = timeout  # read() waits on the local queue: nothing to tell the server
+
+        timeout = property(SerialBase.timeout.fget, _set_timeout)
+
+        def open(self) -> None:
+            self._sent_settings = self._sent_flow = None
+            try:
+                with warnings.catch_warnings():  # pyserial 3.5 calls Thread.setDaemon()
+                    warnings.simplefilter("ignore", DeprecationWarning)
+                    super().open()
+            except (SerialException, OSError, ValueError) as error:
+                said = self._text_received()
+                if said:  # ser2net, its port taken: "Port already in use", then it hangs up
+                    busy = " (port busy)" if "in use" in said.lower() or "busy" in said.lower() else ""
+                    raise SerialException(f"the RFC 2217 server refused the connection{busy}: {said!r}") from error
+                raise
+
+        def _text_received(self) -> str:
+            """What the server sent as data before hanging up, as text (its reason, if any)."""
+            chunks = bytearray()
+            queue = self._read_buffer
+            while queue is not None and queue.qsize():
+                chunk = queue.get(False)
+                if chunk is None:
+                    break
+                chunks += chunk
+            return chunks.decode("ascii", "replace").strip()[:200]
+
+        def _internal_raw_write(self, data: bytes) -> None:
+            try:
+                super()._internal_raw_write(data)
+            except OSError as error:
+                if threading.current_thread() is self._thread:
+                    return  # answering the server as it hangs up: read what it said, then stop
+                raise SerialException(f"connection failed (socket error): {error}") from error
+
+        def _telnet_read_loop(self) -> None:
+            try:
+                super()._telnet_read_loop()
+            except Exception:  # the server hung up while this thread answered it (EPIPE):
+                if self._read_buffer is not None:  # read() then fails with "reader thread died"
+                    self._read_buffer.put(None)  # instead of a traceback from the thread
+
+        def _reconfigure_port(self) -> None:
+            if self._socket is None:
+                raise SerialException("Can only operate on open ports")
+            if self._thread is None or not self._thread.is_alive():  # even for an unchanged rate:
+                raise SerialException("the connection to the RFC 2217 server was lost")  # a lost port fails
+            if not 0 < self._baudrate < 2 ** 32:
+                raise ValueError(f"invalid baudrate: {self._baudrate!r}")
+            wanted = (self._baudrate, self._bytesize, self._parity, self._stopbits)
+            if wanted != self._sent_settings:
+                settings = self._rfc2217_port_settings
+                settings["baudrate"].set(struct.pack("!I", self._baudrate))
+                settings["datasize"].set(struct.pack("!B", self._bytesize))
+                settings["parity"].set(struct.pack("!B", rfc2217.RFC2217_PARITY_MAP[self._parity]))
+                settings["stopsize"].set(struct.pack("!B", rfc2217.RFC2217_STOPBIT_MAP[self._stopbits]))
+                await_answers(self, list(settings.values()), f"{self._baudrate} bps {self._bytesize}{self._parity}{self._stopbits}")
+                self._sent_settings = wanted
+            if self._rtscts and self._xonxoff:
+                raise ValueError("xonxoff and rtscts together are not supported")
+            flow = (
+                rfc2217.SET_CONTROL_USE_HW_FLOW_CONTROL if self._rtscts
+                else rfc2217.SET_CONTROL_USE_SW_FLOW_CONTROL if self._xonxoff
+                else rfc2217.SET_CONTROL_USE_NO_FLOW_CONTROL
+            )
+            if flow != self._sent_flow:
+                self.rfc2217_set_control(flow)
+                self._sent_flow = flow
+
+        def rfc2217_set_control(self, value: bytes) -> None:
+            item = self._rfc2217_options["control"]
+            item.set(value)
+            if self._ignore_set_control_answer or value in modem_lines:
+                # DYNAMIXEL uses no modem lines, and a server whose device has none (ser2net
+                # 4.3 on a pty) never answers DTR/RTS: pyserial waited 3 s, then failed the open
+                return
+            await_answers(self, [item], "a control line setting")
+
+        def rfc2217_send_purge(self, value: bytes) -> None:
+            item = self._rfc2217_options["purge"]
+            item.set(value)
+            await_answers(self, [item], "a buffer purge")
+
+    _RFC2217_CLASS = Rfc2217Port
+    return Rfc2217Port
 
 
 def port_error(url: str, baud: int, error: BaseException) -> PortError:

@@ -69,6 +69,10 @@ def apply(plan_file: str, dry_run: bool, new: bool, keep_going: bool, wait_s: fl
         render.emit_json(report)
     else:
         render.plan_report(report)
+    if report["port_error"]:
+        from dxlcli.errors import PortError
+
+        raise PortError(f"the port failed during apply; the report above says which servos were changed and verified: {report['port_error']}")
     statuses = {s["status"] for s in report["servos"]}
     if statuses & {"failed", "missing", "wrong_model", "skipped", "would_change"}:
         click.get_current_context().exit(1)

@@ -15,7 +15,7 @@ import time
 from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional
 
-from dxlcli.errors import DeviceError, DxlError, NoReplyError
+from dxlcli.errors import DeviceError, DxlError, NoReplyError, PortError
 from dxlcli.ops.changes import torque_back_on, torque_off_if_on, write_verified
 from dxlcli.ops.identity import set_baud, set_id
 from dxlcli.ops.plan import Plan, PlannedServo
@@ -101,7 +101,11 @@ def apply_plan(session: Session, plan: Plan, *, dry_run: bool = False, keep_goin
     reports = [_locate(session, planned, rates) for planned in plan.servos]
     blocked = [r for r in reports if r.status in ("missing", "wrong_model")]
     stopped = bool(blocked) and not keep_going
+    port_lost: Optional[PortError] = None
     for planned, report in zip(plan.servos, reports):
+        if port_lost is not None and report.status == "pending":
+            report.status, report.error = "skipped", f"not touched: the port failed ({port_lost})"
+            continue
         if report.status != "pending" or stopped:
             if report.status == "pending":
                 report.status = "skipped"
@@ -116,13 +120,24 @@ def apply_plan(session: Session, plan: Plan, *, dry_run: bool = False, keep_goin
             else:
                 _write(session, planned, report, plan.baud, note)
                 report.status = "changed"
+        except PortError as error:  # the adapter is gone: nothing more can be done or checked
+            report.status, report.error = "failed", f"the port failed during this servo's changes: {error}"
+            port_lost = error
         except DxlError as error:
             report.status, report.error = "failed", str(error)
-    session.bus.set_baud(plan.baud)
+    if port_lost is None:
+        session.bus.set_baud(plan.baud)
     counts: Dict[str, int] = {}
     for report in reports:
         counts[report.status] = counts.get(report.status, 0) + 1
-    return {"plan": plan.path, "dry_run": dry_run, "baud": plan.baud, "servos": [r.to_json() for r in reports], "counts": counts}
+    return {
+        "plan": plan.path,
+        "dry_run": dry_run,
+        "baud": plan.baud,
+        "servos": [r.to_json() for r in reports],
+        "counts": counts,
+        "port_error": None if port_lost is None else str(port_lost),
+    }
 
 
 def apply_new(

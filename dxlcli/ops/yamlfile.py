@@ -13,6 +13,8 @@ from typing import Any, Dict, Tuple
 from dxlcli.errors import InputError
 
 MAX_FILE_BYTES = 1 << 20
+MAX_NODES = 100_000  # far more than any plan or dump; stops alias bombs (anchors referenced over and over)
+PLAIN_TAGS = {"tag:yaml.org,2002:map": "mapping", "tag:yaml.org,2002:seq": "list"}
 
 Lines = Dict[Tuple[Any, ...], int]
 
@@ -55,9 +57,15 @@ def load_with_lines(text: str, name: str) -> Tuple[Any, Lines]:
     if node is None:
         return None, lines
     constructor = yaml.SafeLoader("")
+    count = [0]
 
     def walk(current: Any, path: Tuple[Any, ...]) -> Any:
+        count[0] += 1
+        if count[0] > MAX_NODES:
+            raise InputError(f"{name}: more than {MAX_NODES} values (anchors and aliases repeated?); a plan or dump is far smaller")
         lines[path] = current.start_mark.line + 1
+        if isinstance(current, (yaml.MappingNode, yaml.SequenceNode)) and current.tag not in PLAIN_TAGS:
+            raise InputError(f"{name}: line {current.start_mark.line + 1}: the tag {current.tag!r} is not allowed; plain YAML data only")
         if isinstance(current, yaml.MappingNode):
             out = {}
             for key_node, value_node in current.value:
@@ -75,8 +83,10 @@ def load_with_lines(text: str, name: str) -> Tuple[Any, Lines]:
 
     try:
         return walk(node, ()), lines
-    except yaml.YAMLError as error:
-        raise InputError(f"{name}: not valid YAML: {str(error).splitlines()[0]}") from None
+    except yaml.YAMLError as error:  # e.g. a !!python/... tag on a scalar: SafeLoader refuses it
+        mark = getattr(error, "problem_mark", None)
+        where = f" line {mark.line + 1}:" if mark is not None else ""
+        raise InputError(f"{name}:{where} not valid YAML: {' '.join(str(error).split())}") from None
 
 
 def line_of(lines: Lines, path: Tuple[Any, ...]) -> int:
