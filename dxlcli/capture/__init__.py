@@ -1,5 +1,34 @@
-"""Readers that turn captured byte streams (hex text, binary, ...) into bytes."""
+"""Captured byte streams -> bytes (and times): one module per format, ``detect`` picks one.
 
+    binary.py     raw bytes from a second adapter
+    hextext.py    hex text in any usual shape
+    hexdump.py    xxd, hexdump -C, hexdump/od -x, od -t x1
+    logic_csv.py  logic-analyser exports (Saleae Logic 1/2, PulseView, sigrok-cli) and dxl sniff --save
+    live.py       a serial port being listened to (never written)
+    pairing.py    parser events -> records: replies tied to requests, latency, retries
+    detect.py     open_capture(): which of the above
+
+Imports protocol and errors; never registry, bus, click or rich.
+"""
+
+from dxlcli.capture.detect import INPUT_FORMATS, Capture, hex_argument_chunks, open_capture
 from dxlcli.capture.hextext import parse_hex, parse_hex_token
+from dxlcli.capture.live import ListenOnly, port_chunks
+from dxlcli.capture.logic_csv import CaptureWriter
+from dxlcli.capture.pairing import Record, RecordStream, TimeIndex, iter_records
 
-__all__ = ["parse_hex", "parse_hex_token"]
+__all__ = [
+    "INPUT_FORMATS",
+    "Capture",
+    "CaptureWriter",
+    "ListenOnly",
+    "Record",
+    "RecordStream",
+    "TimeIndex",
+    "hex_argument_chunks",
+    "iter_records",
+    "open_capture",
+    "parse_hex",
+    "parse_hex_token",
+    "port_chunks",
+]

@@ -57,84 +57,112 @@ def encode_command(instruction: str, args: Tuple[str, ...], model: Optional[str]
         render.emit_text(result["hex"])
 
 
-def _read_input(hex_args: Tuple[str, ...], file: Optional[str], fmt: str) -> bytes:
-    from dxlcli.capture import parse_hex
+FORMATS = ["auto", "bin", "hex", "xxd", "hexdump", "csv", "jsonl"]
 
-    if hex_args and file:
-        raise InputError("give frames as arguments or with --file, not both")
-    if hex_args:
-        if fmt == "bin":
-            raise InputError("--format bin reads a file or stdin, not arguments")
-        return b"".join(parse_hex(arg, f"argument {i} ({arg!r})") for i, arg in enumerate(hex_args, 1))
-    if file:
-        try:
-            with open(file, "rb") as handle:
-                data = handle.read()
-        except OSError as error:
-            raise InputError(f"cannot read {file}: {error.strerror}") from None
-        what = file
-    else:
-        if sys.stdin.isatty():
-            raise InputError("no frames given: pass hex as arguments, use --file PATH, or pipe them on stdin")
-        data = sys.stdin.buffer.read()
-        what = "stdin"
-    if fmt == "bin":
-        return data
-    try:
-        text = data.decode("ascii")
-    except UnicodeDecodeError:
-        if fmt == "hex":
-            raise InputError(f"{what}: not hex text (binary bytes); use --format bin") from None
-        return data
-    if fmt == "auto" and any(ord(c) < 9 or 13 < ord(c) < 32 for c in text):
-        return data  # control characters: a binary capture
-    return parse_hex(text, what)
+
+def _formats(values: Tuple[str, ...]) -> Tuple[str, bool]:
+    """(input format, jsonl output) from the --format values."""
+    inputs = [v for v in values if v != "jsonl"]
+    if len(set(inputs)) > 1:
+        raise InputError(f"--format given two input formats ({', '.join(inputs)}); give one, plus jsonl for the output if wanted")
+    return (inputs[0] if inputs else "auto"), "jsonl" in values
 
 
 @frame.command("decode")
 @click.argument("hex_args", nargs=-1, metavar="[HEX]...")
 @click.option("--file", "-f", "file", metavar="PATH", help="Read the capture from a file instead.")
-@click.option(
-    "--format",
-    "fmt",
-    type=click.Choice(["auto", "hex", "bin"]),
-    default="auto",
-    show_default=True,
-    help="Input format; auto takes text as hex and anything else as raw bytes.",
-)
+@click.option("--format", "fmt", type=click.Choice(FORMATS), multiple=True, metavar="FORMAT",
+              help="Input format: auto (default), bin, hex, xxd or hexdump (dumps), csv (logic analyser). "
+                   "'jsonl' is the output instead: one JSON object a line, streamed; combine: --format csv --format jsonl.")
+@click.option("--sample-rate", type=click.FloatRange(min=0, min_open=True), metavar="HZ",
+              help="Turn a CSV's or sigrok's sample numbers into seconds.")
 @click.option("--model", "-m", metavar="MODEL", help="Name addresses from this model's control table.")
+@click.option("--bus", "bus_file", metavar="FILE", help="Models per ID from a 'dxl dump' file or a bus file.")
+@click.option("--units", is_flag=True, help="Also give values in their units (deg, rpm, mA ...).")
+@click.option("--id", "ids", type=click.IntRange(0, 254), multiple=True, metavar="ID",
+              help="Only packets to or from this ID (repeatable).")
+@click.option("--instruction", "instructions", multiple=True, metavar="NAME",
+              help="Only this instruction and its replies: read, write, sync-write, status, 0x83 ... (repeatable).")
+@click.option("--item", metavar="NAME", help='Only packets touching this item ("Goal Position"); needs a known model.')
+@click.option("--errors-only", is_flag=True, help="Only trouble: skipped bytes, bad CRC, error status, missing or unasked replies, retries.")
+@click.option("--summary", is_flag=True, help="Print the bus's health instead of the packets (with --json: as JSON).")
+@click.option("--max-length", type=click.IntRange(3, 65535), default=1024, show_default=True, metavar="N",
+              help="Longest length field taken as a packet; a longer claim is a bad header (resyncs at once).")
 @click.option("--json", "as_json", is_flag=True, help="Print a JSON list: one object per packet or skipped run.")
 @click.pass_context
 def decode_command(
-    ctx: click.Context, hex_args: Tuple[str, ...], file: Optional[str], fmt: str, model: Optional[str], as_json: bool
+    ctx: click.Context, hex_args: Tuple[str, ...], file: Optional[str], fmt: Tuple[str, ...], sample_rate: Optional[float],
+    model: Optional[str], bus_file: Optional[str], units: bool, ids: Tuple[int, ...], instructions: Tuple[str, ...],
+    item: Optional[str], errors_only: bool, summary: bool, max_length: int, as_json: bool,
 ) -> None:
     """Decode packets from HEX arguments, --file, or stdin.
 
-    Each packet shows its direction, ID, instruction, decoded parameters, the
-    status error, CRC (ok, or bad with the expected value) and stuffing; bytes
-    that are not a packet are listed as skipped, with the reason. A packet that
-    failed its CRC shows no values. Item names come from --model, or from a
-    ping reply seen earlier in the stream.
+    The capture may be raw bytes, hex text (spaced, unspaced, 0x prefixed,
+    comma separated), xxd or hexdump output, or a logic analyser's CSV
+    export (Saleae Logic 1/2, PulseView, sigrok-cli; times are kept); the
+    format is detected, --format forces one. It is read as a stream, so a
+    capture of any size decodes in constant memory.
 
-    Exit status: 0 when every byte formed a valid packet, 1 when a packet
-    failed its CRC, was malformed or bytes were skipped, 2 when the input is
-    not hex at all.
+    Each packet shows its offset (and time), direction, ID, instruction,
+    decoded parameters, the status error, CRC (ok, or bad with the expected
+    value) and stuffing; bytes that are not a packet are listed as skipped,
+    with the reason. A packet that failed its CRC shows no values. Item names
+    come from --model, --bus, or a ping reply seen earlier in the stream.
+    Status packets are tied to the instruction they answer (with the latency
+    when the capture has times); instructions left unanswered, replies that
+    answer nothing, and retries are flagged.
+
+    Exit status: 0 when every byte shown formed a valid packet, 1 when a
+    packet failed its CRC, was malformed or bytes were skipped, 2 when the
+    input is not in its format (not hex at all, say).
 
     \b
-    Example:
+    Examples:
       dxl frame decode FF FF FD 00 01 03 00 01 19 4E
+      dxl frame decode --file bus.csv --summary
+      dxl frame decode --file bus.bin --id 3 --errors-only --model XM430-W350
+      dxl frame decode --file big.bin --format jsonl | jq .summary
     """
     from dxlcli.cli import render
-    from dxlcli.ops.frames import decode_stream, entry_is_clean
+    from dxlcli.ops.capture_summary import DecodeRun, EntryFilter
+    from dxlcli.ops.frames import argument_chunks, iter_records, open_capture_file, relaxed_gc
     from dxlcli.ops.naming import stream_namer
 
-    data = _read_input(hex_args, file, fmt)
-    if not data:
-        raise InputError("no bytes to decode")
-    entries = decode_stream(data, stream_namer(model))
-    if as_json:
-        render.emit_json(entries)
+    input_format, jsonl = _formats(fmt)
+    if hex_args and file:
+        raise InputError("give frames as arguments or with --file, not both")
+    namer = stream_namer(model, bus_file)
+    selected = EntryFilter(ids, instructions, item, errors_only, namer)
+    handle = None
+    if hex_args:
+        if input_format not in ("auto", "hex"):
+            what = "--format bin reads a file or stdin, not arguments" if input_format == "bin" else (
+                f"--format {input_format} reads a file or stdin; arguments are hex")
+            raise InputError(what)
+        chunks, described = argument_chunks(hex_args), "hex"
     else:
-        render.frame_entries(entries)
-    if not all(entry_is_clean(e) for e in entries):
+        if file is None and sys.stdin.isatty():
+            raise InputError("no frames given: pass hex as arguments, use --file PATH, or pipe them on stdin")
+        capture, handle = open_capture_file(file, input_format, sample_rate, None if file else sys.stdin.buffer)
+        for text in capture.notes:
+            render.note(text)
+        chunks, described = capture.chunks(), capture.description
+    run = DecodeRun(namer, selected, units, summary, described, show=not summary)
+    writer = render.EntryWriter("jsonl" if jsonl else "json" if as_json else "text")
+    try:
+        with relaxed_gc():
+            for entry in run.entries(iter_records(chunks, max_length)):
+                writer.write(entry)
+    finally:
+        if handle is not None and file:
+            handle.close()
+    if not run.seen:
+        raise InputError("no bytes to decode")
+    if summary:
+        (render.emit_json_line if jsonl else render.emit_json if as_json else render.capture_summary)(run.summary())
+    else:
+        writer.close()
+    if run.item_unknown():
+        render.note(f"note: --item {item!r} matched nothing: no model is known for any ID; give --model or --bus, or capture a ping reply")
+    if not run.clean:
         ctx.exit(1)

@@ -81,37 +81,13 @@ def _field_lines(fields: Dict[str, Any]) -> List[str]:
 
 
 def frame_entries(entries: Iterable[Dict[str, Any]]) -> None:
-    """Each frame as a block: headline `raw :: meaning`, then its parts."""
+    """Each frame as a block: headline `raw :: meaning`, then its parts (streams: printed as they come)."""
     first = True
     for entry in entries:
         if not first:
             click.echo()
         first = False
-        where = f"@{entry['offset']}"
-        if entry.get("time") is not None:
-            where = f"t={entry['time']}"
-        if entry["kind"] == "skipped":
-            click.echo(f"{where} skipped {entry['length']} byte(s) :: {entry['reason']}")
-            click.echo(f"    raw: {entry['raw']}")
-            continue
-        click.echo(f"{where} {entry['kind']} :: {entry['summary']}")
-        head = f"    ID {entry['id']}, {entry['instruction']} (0x{entry['instruction_code']:02X})"
-        if entry["kind"] == "status" and entry.get("error") is not None:
-            head += f", error 0x{entry['error']:02X} ({entry['error_text']})"
-        click.echo(head)
-        if entry["crc_ok"]:
-            for line in _field_lines(entry["fields"] or {}):
-                click.echo(f"    {line}")
-            crc = entry["raw"][-5:]
-            stuffing = "stuffed" if entry["stuffed"] else "not stuffed"
-            click.echo(f"    CRC ok ({crc}), {stuffing}")
-            if entry.get("reply_to") is not None:
-                click.echo(f"    answers frame #{entry['reply_to']}")
-        else:
-            click.echo(f"    CRC bad: expected {entry['crc_expected']}, received {entry['crc_received']}; values not shown")
-        if entry.get("problem") and entry["crc_ok"]:
-            click.echo(f"    malformed: {entry['problem']}")
-        click.echo(f"    raw: {entry['raw']}")
+        frame_entry(entry)
 
 
 # ---------------------------------------------------------------- bus commands
@@ -313,3 +289,126 @@ def diff_report(differences: Sequence[Dict[str, Any]], labels: Sequence[str]) ->
         click.echo(f"ID {servo['id']}:")
         for item in servo["items"]:
             click.echo(f"    {item['item']}: {item['a']} -> {item['b']}")
+
+
+# ---------------------------------------------------------------- captures (frame decode, sniff)
+def _when(entry: Dict[str, Any]) -> str:
+    where = f"@{entry['offset']}"
+    if entry.get("time") is not None:
+        where += f" t={entry['time']:.6f}"
+    return where
+
+
+def _ids_text(ids: Sequence[int]) -> str:
+    return ("ID " if len(ids) == 1 else "IDs ") + ", ".join(str(i) for i in ids)
+
+
+def frame_entry(entry: Dict[str, Any]) -> None:
+    """One frame's block (see frame_entries)."""
+    lines = frame_entry_lines(entry)
+    click.echo("\n".join(lines))
+
+
+def frame_entry_lines(entry: Dict[str, Any]) -> List[str]:
+    """The lines of one frame's block: headline, ID and instruction, fields, CRC, pairing, raw bytes."""
+    where = _when(entry)
+    if entry["kind"] == "skipped":
+        return [f"{where} skipped {entry['length']} byte(s) :: {entry['reason']}", f"    raw: {entry['raw']}"]
+    lines = [f"{where} {entry['kind']} :: {entry['summary']}"]
+    head = f"    ID {entry['id']}, {entry['instruction']} (0x{entry['instruction_code']:02X})"
+    if entry["kind"] == "status" and entry.get("error") is not None:
+        head += f", error 0x{entry['error']:02X} ({entry['error_text']})"
+    lines.append(head)
+    if entry["crc_ok"]:
+        fields = dict(entry["fields"] or {})
+        fields.pop("item", None)  # the headline names it
+        if fields.get("item_value") == fields.get("value"):
+            fields.pop("item_value", None)
+        lines += [f"    {line}" for line in _field_lines(fields)]
+        stuffing = "stuffed" if entry["stuffed"] else "not stuffed"
+        lines.append(f"    CRC ok ({entry['raw'][-5:]}), {stuffing}")
+    else:
+        lines.append(f"    CRC bad: expected {entry['crc_expected']}, received {entry['crc_received']}; values not shown")
+    if entry.get("reply_to") is not None:
+        latency = entry.get("latency_s")
+        after = f", {latency * 1000:.3f} ms after it" if latency is not None else ""
+        lines.append(f"    answers frame #{entry['reply_to']}{after}")
+    if entry.get("unsolicited"):
+        lines.append("    answers nothing: no instruction just before it asked this ID for a reply")
+    if entry.get("missing_replies"):
+        lines.append(f"    no reply from {_ids_text(entry['missing_replies'])}")
+    if entry.get("retry_of") is not None:
+        lines.append(f"    retry of frame #{entry['retry_of']}, which got no good reply")
+    if entry.get("problem") and entry["crc_ok"]:
+        lines.append(f"    malformed: {entry['problem']}")
+    lines.append(f"    raw: {entry['raw']}")
+    return lines
+
+
+class EntryWriter:
+    """Writes entries as they come: text blocks, one JSON list (streamed), or JSON lines.
+
+    The JSON list is byte for byte what ``emit_json(list)`` prints, written item
+    by item, so a capture of any size never has to fit in memory.
+    """
+
+    def __init__(self, mode: str, flush: bool = False) -> None:
+        self.mode = mode  # text | json | jsonl
+        self.flush = flush
+        self.count = 0
+        self.out = click.get_text_stream("stdout")
+        self._dumps = json.JSONEncoder(separators=(",", ":")).encode
+        self._pretty = json.JSONEncoder(indent=2).encode
+
+    def write(self, entry: Dict[str, Any]) -> None:
+        out = self.out
+        if self.mode == "jsonl":
+            out.write(self._dumps(entry) + "\n")
+        elif self.mode == "json":
+            body = "  " + self._pretty(entry).replace("\n", "\n  ")
+            out.write(("[\n" if not self.count else ",\n") + body)
+        else:
+            out.write(("\n" if self.count else "") + "\n".join(frame_entry_lines(entry)) + "\n")
+        self.count += 1
+        if self.flush:
+            out.flush()
+
+    def close(self) -> None:
+        if self.mode == "json":
+            self.out.write("\n]\n" if self.count else "[]\n")
+        self.out.flush()
+
+
+def _ms(seconds: Optional[float]) -> str:
+    return "" if seconds is None else f"{seconds * 1000:.3f}"
+
+
+def capture_summary(doc: Dict[str, Any]) -> None:
+    """The --summary report: totals, then counts per instruction, then a table per ID."""
+    span = f", {doc['duration_s']:.6f} s from first to last packet" if doc.get("duration_s") is not None else ""
+    fmt = f" ({doc['format']})" if doc.get("format") else ""
+    click.echo(f"capture: {doc['bytes']} bytes{fmt}{span}")
+    click.echo(
+        f"packets: {doc['packets']} ({doc['instructions']} instructions, {doc['statuses']} status), "
+        f"{doc['crc_failures']} failed their CRC, {doc['status_errors']} status with an error"
+    )
+    skipped = doc["skipped"]
+    reasons = ", ".join(f"{reason} {count}" for reason, count in skipped["by_reason"].items())
+    click.echo(f"skipped: {skipped['bytes']} bytes in {skipped['runs']} run(s)" + (f" ({reasons})" if reasons else ""))
+    click.echo(
+        f"exchanges: {doc['missing_replies']} missing replies, {doc['retries']} retries, "
+        f"{doc['unsolicited_replies']} replies answering nothing"
+    )
+    if doc["by_instruction"]:
+        click.echo("by instruction: " + ", ".join(f"{key} {count}" for key, count in doc["by_instruction"].items()))
+    rows = []
+    for servo_id, per in doc["by_id"].items():
+        latency = per["latency_s"] or {}
+        rows.append([
+            servo_id, per["instructions"], per["statuses"], per["crc_failures"], per["status_errors"],
+            per["missing_replies"], per["retries"], per["unsolicited_replies"],
+            _ms(latency.get("min")), _ms(latency.get("median")), _ms(latency.get("max")),
+        ])
+    if rows:
+        columns = ["ID", "Sent", "Status", "CRC bad", "Errors", "Missing", "Retries", "Unasked", "Lat min ms", "median", "max"]
+        table(None, columns, rows, {c: "right" for c in columns})

@@ -1,28 +1,43 @@
-"""`dxl frame`: build packets from words, and decode captured bytes into named, checked frames.
+"""`dxl frame` and `dxl sniff`: build packets from words; decode captures and live buses.
 
-``decode_stream`` turns bytes into JSON-ready dicts (one per packet or skipped
-run), pairing each status packet with the instruction it answers. A packet
-that failed its CRC keeps its header fields but no values.
-Imports protocol, capture and errors; never click or rich.
+``decode_chunks`` turns a capture, streamed as ``(bytes, marks)`` chunks, into
+JSON-ready dicts (one per packet or skipped run) as it goes: each status
+packet paired with the instruction it answers (capture.pairing), items named
+from the registry, times kept. A packet that failed its CRC keeps its header
+fields but no values. ``Sniffer`` does the same for a port it only reads.
+Imports protocol, capture, bus (to open a port) and errors; never click or rich.
 """
 
 from __future__ import annotations
 
-from typing import Any, Callable, Dict, List, Optional, Sequence
+import contextlib
+import gc
+import time
+from collections import deque
+from typing import Any, Callable, Deque, Dict, Iterable, Iterator, List, Optional, Sequence, Tuple
 
+from dxlcli.capture import (
+    Capture,
+    CaptureWriter,
+    ListenOnly,
+    Record,
+    RecordStream,
+    hex_argument_chunks,
+    iter_records,
+    open_capture,
+    port_chunks,
+)
 from dxlcli.capture.hextext import parse_hex_token
 from dxlcli.errors import InputError
 from dxlcli.protocol import (
     BROADCAST_ID,
-    INSTRUCTIONS,
     BadFrame,
+    Event,
     Frame,
     Instruction,
     InstructionPacket,
     Packet,
-    Reply,
     StatusPacket,
-    StreamParser,
     builders,
     decode_fields,
     describe_error,
@@ -31,17 +46,13 @@ from dxlcli.protocol import (
     instruction_key,
     instruction_title,
 )
-from dxlcli.protocol.parser import BAD_CRC, DEFAULT_MAX_LENGTH
+from dxlcli.capture.pairing import CAPTURE_MAX_LENGTH
+from dxlcli.protocol.parser import BAD_CRC
 
 Entry = Dict[str, Any]
 # (servo_id, address, length) -> item name, or None. A namer may also have
-# learn(servo_id, model_number) and value(servo_id, address, length, raw).
+# learn(servo_id, model_number) and describe(servo_id, address, length, raw, units).
 ItemNamer = Callable[[int, int, int], Optional[str]]
-
-
-def _value(namer: Optional[ItemNamer], servo_id: int, address: int, length: int, raw: Optional[int]) -> Optional[int]:
-    signed = getattr(namer, "value", None)
-    return signed(servo_id, address, length, raw) if signed else raw
 
 
 # ---------------------------------------------------------------- encode
@@ -216,24 +227,36 @@ def encode_result(packet: Packet) -> Entry:
 
 
 # ---------------------------------------------------------------- decode
-def _expects_reply_from(request: InstructionPacket, servo_id: int) -> bool:
-    info = INSTRUCTIONS.get(request.instruction)
-    if info is None:
-        return False
-    if info.reply == Reply.COMBINED:
-        return servo_id == BROADCAST_ID
-    if info.reply == Reply.PER_ID:
-        fields, _ = decode_fields(request)
-        ids = fields.get("ids") or [r["id"] for r in fields.get("reads", [])]
-        return servo_id in ids
-    if request.servo_id == BROADCAST_ID:
-        return request.instruction == Instruction.PING
-    return info.reply == Reply.ONE and request.servo_id == servo_id
+# A namer (ops.naming.StreamNamer) answers, per ID: the item name of a span
+# (__call__), the item's signed value (value), everything at once for the JSON
+# fields (describe), and learns models from ping replies (learn).
 
 
-def _label(address: int, length: int, servo_id: int, namer: Optional[ItemNamer]) -> str:
-    name = namer(servo_id, address, length) if namer else None
+def _key(code: int) -> str:
+    key = _KEYS.get(code)
+    if key is None:
+        key = _KEYS[code] = instruction_key(code)
+    return key
+
+
+_KEYS: Dict[int, str] = {}
+
+
+def _label(address: int, length: int, servo_id: int, namer: Optional[ItemNamer], part: Optional[Dict[str, Any]] = None) -> str:
+    """"Goal Position (116)", or "address 116"; ``part`` holds the name when _decorate found it."""
+    if part is not None and hasattr(namer, "describe"):
+        name = part.get("item")  # _decorate asked the namer already
+    else:
+        name = namer(servo_id, address, length) if namer else None
     return f"{name} ({address})" if name else f"address {address}"
+
+
+def _shown(part: Dict[str, Any]) -> str:
+    """A value as the summary line shows it: signed when an item says so, with its unit when asked."""
+    value = part.get("item_value", part.get("value"))
+    if part.get("unit_value") is not None:
+        return f"{value} ({part['unit_value']:g} {part['unit']})"
+    return str(value)
 
 
 def _summary(packet: Packet, fields: Dict[str, Any], namer: Optional[ItemNamer]) -> str:
@@ -246,28 +269,25 @@ def _summary(packet: Packet, fields: Dict[str, Any], namer: Optional[ItemNamer])
             return f"{head}: model {fields['model_number']}, firmware {fields['firmware']}"
         if "slots" in fields:
             parts = [
-                f"ID {s['id']} = {s['value'] if s['crc_ok'] else 'CRC bad'}"
+                f"ID {s['id']} = {_shown(s) if s['crc_ok'] else 'CRC bad'}"
                 + (f" ({s['error_text']})" if s["error"] else "")
                 for s in fields["slots"]
             ]
             return f"{head} (fast reply): " + ", ".join(parts)
         if fields.get("address") is not None and fields.get("data") is not None:
-            label = _label(fields["address"], fields["length"], packet.servo_id, namer)
-            value = _value(namer, packet.servo_id, fields["address"], fields["length"], fields["value"])
-            return f"{head}: {label} = {value}"
+            label = _label(fields["address"], fields["length"], packet.servo_id, namer, fields)
+            return f"{head}: {label} = {_shown(fields)}"
         if fields.get("data") is not None:
             return f"{head}: data {fields['data']}"
         return head if packet.error else f"{head}: ok"
     title = packet.title
     code = packet.instruction
     if code in (Instruction.WRITE, Instruction.REG_WRITE) and "address" in fields:
-        name = namer(packet.servo_id, fields["address"], fields["length"]) if namer else None
-        target = name if name else f"address {fields['address']}"
+        target = fields.get("item") or f"address {fields['address']}"
         tail = " (held until Action)" if code == Instruction.REG_WRITE else ""
-        value = _value(namer, packet.servo_id, fields["address"], fields["length"], fields["value"])
-        return f"{title} {target} = {value} to {who}{tail}"
+        return f"{title} {target} = {_shown(fields)} to {who}{tail}"
     if code == Instruction.READ and "address" in fields:
-        label = _label(fields["address"], fields["length"], packet.servo_id, namer)
+        label = _label(fields["address"], fields["length"], packet.servo_id, namer, fields)
         return f"Read {label}, {fields['length']} bytes, from {who}"
     if code == Instruction.FACTORY_RESET and "option" in fields:
         return f"Factory Reset {who}: {fields['option_name'] or 'unknown option'}"
@@ -275,11 +295,11 @@ def _summary(packet: Packet, fields: Dict[str, Any], namer: Optional[ItemNamer])
         return f"Clear multi-turn of {who}"
     if "ids" in fields:
         ids = ", ".join(str(i) for i in fields["ids"])
-        label = _label(fields["address"], fields["length"], fields["ids"][0], namer)
+        label = _label(fields["address"], fields["length"], fields["ids"][0], namer, fields)
         return f"{title} {label}, {fields['length']} bytes, from IDs {ids}"
     if "reads" in fields:
         parts = [
-            f"ID {r['id']}: {_label(r['address'], r['length'], r['id'], namer)}, {r['length']} bytes"
+            f"ID {r['id']}: {_label(r['address'], r['length'], r['id'], namer, r)}, {r['length']} bytes"
             for r in fields["reads"]
         ]
         return f"{title} " + "; ".join(parts)
@@ -288,45 +308,126 @@ def _summary(packet: Packet, fields: Dict[str, Any], namer: Optional[ItemNamer])
         parts = []
         for w in fields["writes"]:
             at, length = w.get("address", address), w.get("length", fields.get("length", 0))
-            value = _value(namer, w["id"], at, length, w["value"])
-            parts.append(f"ID {w['id']}: {_label(at, length, w['id'], namer)} = {value}")
+            parts.append(f"ID {w['id']}: {_label(at, length, w['id'], namer, w)} = {_shown(w)}")
         return f"{title} " + "; ".join(parts)
     return f"{title} {who}"
 
 
-def _frame_entry(frame: Frame, request: Optional[InstructionPacket], namer: Optional[ItemNamer]) -> Entry:
+def _decorate(packet: Packet, fields: Dict[str, Any], request: Optional[InstructionPacket], namer: Any, units: bool) -> None:
+    """Add item names, signed values and (with ``units``) unit values from the registry to ``fields``."""
+    describe = getattr(namer, "describe", None)
+    if describe is None:
+        return
+    servo_id = packet.servo_id
+    address, length = fields.get("address"), fields.get("length")
+    if address is not None and length is not None:
+        # a group instruction goes to 254: name its span on the model of the first ID it lists
+        first = fields["ids"][0] if fields.get("ids") else fields["writes"][0]["id"] if fields.get("writes") else servo_id
+        fields.update(describe(first, address, length, fields.get("value"), units))
+    for write in fields.get("writes") or ():
+        write.update(describe(write["id"], write.get("address", address), write.get("length", length), write.get("value"), units))
+    for read in fields.get("reads") or ():
+        read.update(describe(read["id"], read["address"], read["length"], None, units))
+    if fields.get("slots") and request is not None:
+        asked, _ = decode_fields(request)
+        spans = {r["id"]: (r["address"], r["length"]) for r in asked.get("reads", ())}
+        for slot in fields["slots"]:
+            at, size = spans.get(slot["id"], (asked.get("address"), asked.get("length")))
+            if at is not None and size is not None:
+                slot.update(describe(slot["id"], at, size, slot.get("value"), units))
+
+
+_READ_CODES = (Instruction.READ, Instruction.SYNC_READ, Instruction.BULK_READ)
+_layout: List[Any] = [None, None]  # [request, {servo_id: (address, length)} or None]: the last request read
+_ERROR_TEXTS: Dict[int, str] = {}
+
+
+def _error_text(error: int) -> str:
+    text = _ERROR_TEXTS.get(error)
+    if text is None:
+        text = _ERROR_TEXTS[error] = describe_error(error)
+    return text
+
+
+def _read_layout(request: InstructionPacket) -> Optional[Dict[int, Tuple[int, int]]]:
+    """Where each ID's data comes from in a (good) read request; decoded once per exchange."""
+    if _layout[0] is request:
+        return _layout[1]
+    fields, problem = decode_fields(request)
+    layout = None
+    if problem is None:
+        if request.instruction == Instruction.READ:
+            layout = {request.servo_id: (fields["address"], fields["length"])}
+        elif request.instruction == Instruction.SYNC_READ:
+            layout = {i: (fields["address"], fields["length"]) for i in fields["ids"]}
+        else:
+            layout = {r["id"]: (r["address"], r["length"]) for r in fields["reads"]}
+    _layout[0], _layout[1] = request, layout
+    return layout
+
+
+def _status_fields(packet: StatusPacket, request: Optional[InstructionPacket]) -> Tuple[Dict[str, Any], Optional[str]]:
+    """``decode_fields(packet, request)``, faster for the common case: the reply to a read.
+
+    A Sync Read's six replies would each decode the request twice; here it is
+    decoded once. The result is the same dict (tests/capture compares them).
+    """
+    if request is not None and packet.servo_id != BROADCAST_ID and request.instruction in _READ_CODES:
+        layout = _read_layout(request)
+        span = layout.get(packet.servo_id) if layout is not None else None
+        if span is not None:
+            params = packet.params
+            size = len(params)
+            fields = {
+                "error_text": _error_text(packet.error),
+                "address": span[0],
+                "length": size,
+                "data": params.hex(" ").upper(),
+                "value": int.from_bytes(params, "little") if 1 <= size <= 8 else None,
+            }
+            if packet.error == 0 and size != span[1]:
+                return fields, f"{size} data bytes, the request asked for {span[1]}"
+            return fields, None
+    return decode_fields(packet, request)
+
+
+def _frame_entry(frame: Frame, request: Optional[InstructionPacket], namer: Optional[ItemNamer], time: Optional[float], units: bool = False) -> Entry:
     packet = frame.packet
-    is_status = isinstance(packet, StatusPacket)
-    fields, problem = decode_fields(packet, request if is_status else None)
+    is_status = packet.__class__ is StatusPacket
+    fields, problem = _status_fields(packet, request) if is_status else decode_fields(packet)
+    if namer is not None:
+        _decorate(packet, fields, request, namer, units)
     entry: Entry = {
         "kind": "status" if is_status else "instruction",
         "offset": frame.offset,
+        "time": time,
         "id": packet.servo_id,
-        "instruction": instruction_key(packet.instruction),
+        "instruction": _key(packet.instruction),
         "instruction_code": int(packet.instruction),
-        "params": hex_bytes(packet.params),
+        "params": packet.params.hex(" ").upper(),
         "crc_ok": True,
         "stuffed": frame.stuffed,
-        "raw": hex_bytes(frame.raw),
+        "raw": frame.raw.hex(" ").upper(),
     }
     if is_status:
         entry["error"] = packet.error
-        entry["error_text"] = describe_error(packet.error)
+        entry["error_text"] = _error_text(packet.error)
     entry["fields"] = fields
     entry["problem"] = problem
     entry["summary"] = _summary(packet, fields, namer)
     return entry
 
 
-def _bad_entry(bad: BadFrame) -> Entry:
+def _bad_entry(bad: BadFrame, time: Optional[float]) -> Entry:
     if bad.kind == BAD_CRC:
         is_status = bad.instruction == Instruction.STATUS
         title = "Status" if is_status else instruction_title(bad.instruction)
         return {
             "kind": "status" if is_status else "instruction",
             "offset": bad.offset,
+            "time": time,
             "id": bad.servo_id,
-            "instruction": instruction_key(bad.instruction),
+            "instruction": _key(bad.instruction),
             "instruction_code": bad.instruction,
             "params": None,
             "crc_ok": False,
@@ -341,6 +442,7 @@ def _bad_entry(bad: BadFrame) -> Entry:
     return {
         "kind": "skipped",
         "offset": bad.offset,
+        "time": time,
         "raw": hex_bytes(bad.raw),
         "length": len(bad.raw),
         "reason": bad.reason,
@@ -348,41 +450,179 @@ def _bad_entry(bad: BadFrame) -> Entry:
     }
 
 
-def decode_stream(
-    data: bytes, namer: Optional[ItemNamer] = None, max_length: int = DEFAULT_MAX_LENGTH
-) -> List[Entry]:
+def record_entry(record: Record, namer: Optional[ItemNamer] = None, units: bool = False) -> Entry:
+    """The JSON-ready dict of one record: the frame mode's fields, ``time``, and the pairing.
+
+    Packets carry ``reply_to`` (the index of the instruction a status answers);
+    instructions ``replies``, ``missing_replies`` (IDs) and ``retry_of``;
+    statuses ``latency_s`` and ``unsolicited``. Skipped runs carry neither.
+    """
+    event = record.event
+    if event.__class__ is Frame:
+        entry = _frame_entry(event, record.request, namer, record.time, units)
+        if entry["kind"] == "status":
+            learn = getattr(namer, "learn", None)
+            if learn is not None and "model_number" in entry["fields"]:
+                learn(event.packet.servo_id, entry["fields"]["model_number"])
+    else:
+        entry = _bad_entry(event, record.time)
+    kind = entry["kind"]
+    if kind == "instruction":
+        entry["reply_to"] = None
+        entry["replies"] = record.replies if record.replies is not None else []
+        entry["missing_replies"] = record.missing if record.missing is not None else []
+        entry["retry_of"] = record.retry_of
+    elif kind == "status":
+        entry["reply_to"] = record.reply_to
+        entry["latency_s"] = record.latency_s
+        entry["unsolicited"] = record.unsolicited
+    entry["index"] = record.index
+    return entry
+
+
+Chunks = Iterable[Tuple[bytes, Optional[List[Tuple[int, float]]]]]
+
+
+def decode_records(chunks: Chunks, namer: Optional[ItemNamer] = None, units: bool = False, max_length: int = CAPTURE_MAX_LENGTH) -> Iterator[Tuple[Record, Entry]]:
+    """``(record, entry)`` for every packet and skipped run of a capture, streaming."""
+    for record in iter_records(chunks, max_length):
+        yield record, record_entry(record, namer, units)
+
+
+def decode_chunks(chunks: Chunks, namer: Optional[ItemNamer] = None, units: bool = False, max_length: int = CAPTURE_MAX_LENGTH) -> Iterator[Entry]:
+    """An entry for every packet and skipped run of a capture given as ``(bytes, marks)`` chunks."""
+    for record in iter_records(chunks, max_length):
+        yield record_entry(record, namer, units)
+
+
+def decode_stream(data: bytes, namer: Optional[ItemNamer] = None, max_length: int = CAPTURE_MAX_LENGTH) -> List[Entry]:
     """Decode a whole capture. Each status entry carries ``reply_to``: the index
     of the instruction it answers, or None."""
-    parser = StreamParser(max_length)
-    events = parser.feed(data) + parser.close()
-    return list(iter_entries(events, namer))
+    return list(decode_chunks([(data, None)], namer, max_length=max_length))
 
 
-def iter_entries(events, namer: Optional[ItemNamer] = None):
-    """Entries for parser events, pairing replies with requests as they come."""
-    request: Optional[InstructionPacket] = None
-    request_index: Optional[int] = None
-    for index, event in enumerate(events):
-        if isinstance(event, Frame):
-            packet = event.packet
-            if isinstance(packet, StatusPacket):
-                answers = request is not None and _expects_reply_from(request, packet.servo_id)
-                entry = _frame_entry(event, request if answers else None, namer)
-                entry["reply_to"] = request_index if answers else None
-                learn = getattr(namer, "learn", None)
-                if learn and "model_number" in (entry["fields"] or {}):
-                    learn(packet.servo_id, entry["fields"]["model_number"])
-            else:
-                request, request_index = packet, index
-                entry = _frame_entry(event, None, namer)
-            entry["index"] = index
-            yield entry
-        else:
-            entry = _bad_entry(event)
-            entry["index"] = index
-            yield entry
+def iter_entries(events: Iterable[Event], namer: Optional[ItemNamer] = None) -> Iterator[Entry]:
+    """Entries for parser events already in hand, pairing replies with requests."""
+    stream = RecordStream()
+    for record in stream.add_events(list(events)) + stream.expire():
+        yield record_entry(record, namer)
 
 
 def entry_is_clean(entry: Entry) -> bool:
     """True for a packet that passed its CRC and decoded without a problem."""
     return entry["kind"] != "skipped" and entry["crc_ok"] and not entry.get("problem")
+
+
+# ---------------------------------------------------------------- captures and live buses
+def open_capture_file(path: Optional[str], fmt: str, sample_rate: Optional[float] = None, stdin: Any = None) -> Tuple[Capture, Any]:
+    """Open a capture file (or stdin) for streaming: ``(capture, handle)``; close the handle after.
+
+    Raises:
+        InputError: the file cannot be read, or is not in the forced format.
+    """
+    if path is not None:
+        try:
+            handle = open(path, "rb")
+        except OSError as error:
+            raise InputError(f"cannot read {path}: {error.strerror}") from None
+        what = path
+    else:
+        handle, what = stdin, "stdin"
+    try:
+        return open_capture(handle, fmt, what, sample_rate), handle
+    except BaseException:
+        if path is not None:
+            handle.close()
+        raise
+
+
+def argument_chunks(words: Sequence[str]) -> Chunks:
+    """Chunks from hex given as command-line words."""
+    return list(hex_argument_chunks(list(words)))
+
+
+def save_capture(path: str, comment: str) -> CaptureWriter:
+    """A new ``time,data`` capture file for ``Sniffer(save=...)``.
+
+    Raises:
+        InputError: the file exists (never overwritten) or cannot be created.
+    """
+    return CaptureWriter(path, comment)
+
+
+def open_listen_port(url: str, baud: int) -> Any:
+    """A port on ``url`` at ``baud``, wrapped so it can only be read.
+
+    Raises:
+        PortError: the port cannot be opened.
+    """
+    from dxlcli.bus import open_port
+
+    return ListenOnly(open_port(url, baud))
+
+
+class Sniffer:
+    """Records from a live bus as they arrive; ``finish()`` after a stop or Ctrl-C gives the rest.
+
+    The port is only ever read. ``save`` (a CaptureWriter) gets every chunk with
+    its time in seconds since the start. After ``idle_s`` of silence the open
+    exchange is closed, so an unanswered instruction is reported without
+    waiting for the next one.
+    """
+
+    def __init__(self, port: Any, save: Any = None, idle_s: float = 0.25, clock: Callable[[], float] = time.monotonic, max_length: int = CAPTURE_MAX_LENGTH) -> None:
+        self.port = port if isinstance(port, ListenOnly) else ListenOnly(port)
+        self.save = save
+        self.idle_s = idle_s
+        self.clock = clock
+        self.stream = RecordStream(max_length)
+        self.started = clock()
+        self.bytes_in = 0
+        self._ready: Deque[Record] = deque()  # decoded, not yet handed out (survives a Ctrl-C)
+
+    def elapsed(self) -> float:
+        return self.clock() - self.started
+
+    def records(self, stop: Optional[Callable[[], bool]] = None) -> Iterator[Record]:
+        """Records as they complete, until ``stop()`` is true (or the caller stops iterating)."""
+        ready = self._ready
+        last_data = last_flush = self.started
+        for data, now in port_chunks(self.port, self.clock, stop=stop):
+            if data:
+                self.bytes_in += len(data)
+                at = round(now - self.started, 6)
+                if self.save is not None:
+                    self.save.write(at, data)
+                    if now - last_flush > 0.5:
+                        self.save.flush()
+                        last_flush = now
+                last_data = now
+                ready.extend(self.stream.feed(data, [(0, at)]))
+            elif now - last_data >= self.idle_s:
+                ready.extend(self.stream.expire())
+                last_data = now
+            while ready:
+                yield ready.popleft()
+
+    def finish(self) -> List[Record]:
+        """What was held back, once the listening has stopped."""
+        if self.save is not None:
+            self.save.flush()
+        rest = list(self._ready) + self.stream.close()
+        self._ready.clear()
+        return rest
+
+
+@contextlib.contextmanager
+def relaxed_gc() -> Iterator[None]:
+    """Collect garbage less often while decoding a large capture.
+
+    Decoding makes millions of short-lived, cycle-free objects; the default
+    thresholds run a collection every 700 of them (about 15% of the time).
+    """
+    old = gc.get_threshold()
+    gc.set_threshold(50000, 20, 100)
+    try:
+        yield
+    finally:
+        gc.set_threshold(*old)

@@ -1,11 +1,20 @@
-"""Registry lookups for `dxl frame`: item names for addresses, numbers for item names."""
+"""Registry lookups for `dxl frame` and `dxl sniff`: item names for addresses, numbers for item names.
+
+A ``StreamNamer`` knows the model of each ID from ``--model`` (every ID), a
+``--bus`` file (a ``dxl dump`` document or a simulator bus file: its
+``servos`` list), or a ping reply seen earlier in the stream (which wins: it
+is what the servo said about itself).
+"""
 
 from __future__ import annotations
 
-from typing import Dict, Optional
+from pathlib import Path
+from typing import Any, Dict, List, Optional
 
+from dxlcli.errors import InputError
 from dxlcli.ops.frames import ResolvedItem
-from dxlcli.registry import ControlTable, get_registry, parse_value, signed_value, to_bytes
+from dxlcli.registry import ControlTable, Item, get_registry, parse_value, signed_value, to_bytes, to_unit
+
 
 
 def item_resolver(model: str):
@@ -20,11 +29,27 @@ def item_resolver(model: str):
 
 
 class StreamNamer:
-    """Names addresses in a decoded stream: from ``--model``, or per ID from ping replies seen."""
+    """Names addresses in a decoded stream: from ``--model``, a bus file, or per ID from ping replies seen."""
 
-    def __init__(self, default: Optional[ControlTable] = None) -> None:
+    def __init__(self, default: Optional[ControlTable] = None, by_id: Optional[Dict[int, ControlTable]] = None) -> None:
         self.default = default
-        self.by_id: Dict[int, ControlTable] = {}
+        self.by_id: Dict[int, ControlTable] = dict(by_id or {})
+        # (table, address, length) -> (span name, the one item spanning it exactly): asked per packet
+        self._spans: Dict[Any, Any] = {}
+
+    def _span(self, table: ControlTable, address: int, length: int) -> Any:
+        key = (id(table), address, length)
+        found = self._spans.get(key)
+        if found is None:
+            item = table.at(address)
+            found = (table.name_of(address, length), item if item is not None and item.size == length else None)
+            if len(self._spans) < 1 << 16:
+                self._spans[key] = found
+        return found
+
+    @property
+    def knows_any(self) -> bool:
+        return self.default is not None or bool(self.by_id)
 
     def learn(self, servo_id: int, model_number: int) -> None:
         table = get_registry().by_number(model_number)
@@ -46,6 +71,70 @@ class StreamNamer:
             return raw
         return signed_value(item, raw)
 
+    def describe(self, servo_id: int, address: Optional[int], length: Optional[int], raw: Optional[int], units: bool = False) -> Dict[str, Any]:
+        """JSON fields for a span: ``item`` (its name), ``item_value`` (signed), ``unit_value`` and ``unit``.
 
-def stream_namer(model: Optional[str]) -> StreamNamer:
-    return StreamNamer(get_registry().model(model) if model else None)
+        Empty when no model is known for the ID or no item starts at ``address``.
+        """
+        table = self.by_id.get(servo_id, self.default)
+        if table is None or address is None or length is None:
+            return {}
+        name, item = self._span(table, address, length)
+        if name is None:
+            return {}
+        out: Dict[str, Any] = {"item": name}
+        if raw is not None and item is not None:
+            value = signed_value(item, raw)
+            out["item_value"] = value
+            if units and item.unit is not None and item.scale is not None:
+                out["unit_value"] = to_unit(item, value)
+                out["unit"] = item.unit
+        return out
+
+    def find_item(self, servo_id: int, name: str) -> Optional[Item]:
+        """The item called ``name`` on the model of ``servo_id``, if the model is known and has it."""
+        table = self.table_for(servo_id)
+        return table.find(name) if table else None
+
+    def check_item(self, name: str) -> None:
+        """Refuse an item name that no known model (--model, --bus) has.
+
+        Raises:
+            InputError: with the nearest names.
+        """
+        tables: List[ControlTable] = ([self.default] if self.default else []) + list(self.by_id.values())
+        if tables and not any(t.find(name) for t in tables):
+            tables[0].item(name)  # raises, suggesting the nearest names
+
+
+def bus_tables(path: str) -> Dict[int, ControlTable]:
+    """ID -> control table from a ``dxl dump`` file or a simulator bus file (YAML or JSON).
+
+    Raises:
+        InputError: unreadable file, no ``servos`` list, or an unknown model; naming the file.
+    """
+    from dxlcli.ops.yamlfile import load_with_lines, read_text
+
+    # the same bounded, tag-refusing reader as plans and dumps (JSON is YAML too)
+    document, _ = load_with_lines(read_text(Path(path), "bus file"), path)
+    servos = document.get("servos") if isinstance(document, dict) else None
+    if not isinstance(servos, list) or not servos:
+        raise InputError(f"{path}: no 'servos' list; give a 'dxl dump' file or a bus file (dxl sim init)")
+    registry = get_registry()
+    tables: Dict[int, ControlTable] = {}
+    for number, servo in enumerate(servos, 1):
+        if not isinstance(servo, dict) or not isinstance(servo.get("id"), int):
+            raise InputError(f"{path}: servo {number} has no whole-number 'id'")
+        model = servo.get("model", servo.get("model_number"))
+        if model is None:
+            raise InputError(f"{path}: servo {number} (ID {servo['id']}) has no 'model' or 'model_number'")
+        try:
+            tables[servo["id"]] = registry.model(model)
+        except InputError as error:
+            raise InputError(f"{path}: servo {number} (ID {servo['id']}): {error}") from None
+    return tables
+
+
+def stream_namer(model: Optional[str] = None, bus_file: Optional[str] = None) -> StreamNamer:
+    """A namer from ``--model`` and/or ``--bus`` (the bus file's IDs win over the model)."""
+    return StreamNamer(get_registry().model(model) if model else None, bus_tables(bus_file) if bus_file else None)

@@ -15,19 +15,34 @@ short by a collision does not swallow the next one.
 The same stream gives the same events whatever the chunking, except that a
 garbage run longer than ``GARBAGE_FLUSH`` bytes is reported in pieces so memory
 stays bounded. Imports only the stdlib.
+
+Speed: ``_parse`` is the hot path of decoding captures (see bench/): the header
+checks and the CRC are inlined, the CRC of a header prefix is cached, and the
+events are built without the frozen dataclasses' ``__init__`` (same objects,
+equal and hashable as before). The buffer is ``bytes``, so each packet's raw
+bytes and params are one slice each.
 """
 
 from __future__ import annotations
 
+import struct
 from dataclasses import dataclass
-from typing import List, Optional, Union
+from typing import Dict, List, Optional, Union
 
-from dxlcli.protocol.crc import crc16
+from dxlcli.protocol import crc as _crc
+from dxlcli.protocol.crc import _TABLE, crc16_at, wide_table
 from dxlcli.protocol.instructions import BROADCAST_ID, Instruction
 from dxlcli.protocol.packets import InstructionPacket, Packet, StatusPacket
 from dxlcli.protocol.stuffing import STUFFED, unstuff
 
 HEADER3 = b"\xff\xff\xfd"
+_new = object.__new__
+_PREFIX_CRC: Dict[int, int] = {}  # (ID, LEN, INST) -> CRC of FF FF FD 00 ID LEN LEN INST
+_PREFIX_CACHE_SIZE = 1 << 16
+_HEAD = struct.Struct("<BBHB").unpack_from  # reserved, ID, LEN, INST after FF FF FD
+_MAX_UNROLLED = 64  # CRC spans up to this many bytes go through a cached word unpacker
+_WORDS_AT = [None] + [struct.Struct(f">{count}H").unpack_from for count in range(1, _MAX_UNROLLED // 2 + 1)]
+_WIDE_BUFFER = 512  # from this buffer size on, build the two-byte CRC table (once, ~5 ms)
 DEFAULT_MAX_LENGTH = 0xFFFF
 GARBAGE_FLUSH = 1 << 16
 
@@ -70,7 +85,7 @@ class BadFrame:
 Event = Union[Frame, BadFrame]
 
 
-def _header_at(buf: bytearray, start: int, end: int) -> int:
+def _header_at(buf: bytes, start: int, end: int) -> int:
     """Index of the first header candidate (FF FF FD not followed by FD) in buf[start:end], or -1."""
     while True:
         idx = buf.find(HEADER3, start, end)
@@ -84,7 +99,7 @@ class StreamParser:
 
     def __init__(self, max_length: int = DEFAULT_MAX_LENGTH) -> None:
         self.max_length = max_length
-        self._buf = bytearray()
+        self._buf = b""  # bytes, not a bytearray: slices of it are the events' raw bytes, copied once
         self._base = 0  # stream offset of _buf[0]
         self._reason: Optional[str] = None  # why the pending garbage run was rejected
 
@@ -110,7 +125,7 @@ class StreamParser:
 
     def feed(self, data: bytes) -> List[Event]:
         """Add bytes; return the events they complete."""
-        self._buf += data
+        self._buf = self._buf + data if self._buf else bytes(data)
         return self._parse(final=False)
 
     def close(self) -> List[Event]:
@@ -118,54 +133,129 @@ class StreamParser:
         return self._parse(final=True)
 
     def _parse(self, final: bool) -> List[Event]:
+        # The hot path of every decode: header checks, the CRC (header prefix from a
+        # cache, the rest two bytes a step) and the event objects are inlined here.
         buf = self._buf
+        n = len(buf)
         events: List[Event] = []
+        append = events.append
+        find = buf.find
+        base = self._base
+        max_length = self.max_length
+        table = _TABLE
+        wide = _crc._WIDE if _crc._WIDE is not None or n < _WIDE_BUFFER else wide_table()
+        prefixes = _PREFIX_CRC
+        words = _WORDS_AT
+        stuff_at = -1  # first FF FF FD FD at or after the packet's INST (n: none)
         pos = 0  # start of unconsumed bytes (garbage run so far: buf[pos:scan])
         scan = 0
         while True:
-            idx = _header_at(buf, scan, len(buf))
-            if idx < 0 or (idx + 8 > len(buf) and not final):
-                break  # the shortest packet is 10 bytes: wait for ID, LEN and INST
-            if idx + 8 > len(buf):  # final: a header with no room for ID, length, instruction
+            idx = find(HEADER3, scan)
+            if idx < 0:
+                break
+            if idx + 8 > n:  # the shortest packet is 10 bytes: wait for ID, LEN and INST
+                if idx + 3 < n and buf[idx + 3] == 0xFD:
+                    scan = idx + 1  # FF FF FD FD: stuffing, not a header
+                    continue
+                if not final:
+                    break
                 self._note("truncated: a header at the very end of the stream")
                 idx = -1
                 break
-            reject = self._check_header(buf, idx)
-            if reject:
-                self._note(reject)
+            reserved, servo_id, length, instruction = _HEAD(buf, idx + 3)
+            if reserved:
+                if reserved != 0xFD:  # FD: stuffing, not a header
+                    self._note(f"reserved byte after header is 0x{reserved:02X}, not 0x00")
                 scan = idx + 1
                 continue
-            length = buf[idx + 5] | (buf[idx + 6] << 8)
+            if (
+                servo_id == 0xFD
+                or servo_id == 0xFF
+                or length < 4
+                and (length < 3 or instruction == 0x55)
+                or length > max_length
+            ):
+                self._note(self._check_header(buf, idx))
+                scan = idx + 1
+                continue
             end = idx + 7 + length
-            if end > len(buf):
+            if end > n:
                 if not final:
                     break
-                nxt = _header_at(buf, idx + 1, len(buf))
-                cut = nxt if nxt >= 0 else len(buf)
-                self._flush_garbage(events, buf, pos, idx)
-                events.append(
-                    BadFrame(
-                        TRUNCATED,
-                        f"truncated: length field says {length} bytes after it, only {cut - idx - 7} arrived",
-                        bytes(buf[idx:cut]),
-                        self._base + idx,
-                        servo_id=buf[idx + 4],
-                        instruction=buf[idx + 7] if cut > idx + 7 else None,
-                    )
-                )
-                pos = scan = cut
+                pos = scan = self._truncated(events, buf, pos, idx, length)
                 continue
-            self._flush_garbage(events, buf, pos, idx)
-            pos = scan = self._take_packet(events, buf, idx, end)
+            if idx > pos:
+                self._flush_garbage(events, buf, pos, idx)
+            elif self._reason is not None:
+                self._reason = None
+            # CRC: the first 8 bytes (9 with a status's error byte) from the cache, then the rest
+            stop = end - 2
+            if instruction == 0x55:
+                i = idx + 9
+                key = (servo_id << 32) | (length << 16) | (buf[idx + 8] << 8) | 0x55
+            else:
+                i = idx + 8
+                key = (servo_id << 32) | (length << 16) | instruction
+            crc = prefixes.get(key)
+            if crc is None:
+                if len(prefixes) >= _PREFIX_CACHE_SIZE:
+                    prefixes.clear()
+                crc = prefixes[key] = crc16_at(buf, idx, i)
+            span = stop - i
+            if span & 1:
+                crc = ((crc << 8) & 0xFFFF) ^ table[(crc >> 8) ^ buf[i]]
+                i += 1
+            if span > 1:
+                if wide is None or span > _MAX_UNROLLED:
+                    crc = crc16_at(buf, i, stop, crc)
+                else:
+                    for word in words[span >> 1](buf, i):
+                        crc = wide[crc ^ word]
+            if crc != buf[stop] | (buf[stop + 1] << 8):
+                pos = scan = self._bad_crc(events, buf, idx, end, crc)
+                continue
+            # stuffing: FF FF FD FD inside INST..PARAMS (found once per run of the buffer)
+            if stuff_at < idx + 7:
+                stuff_at = find(STUFFED, idx + 7)
+                if stuff_at < 0:
+                    stuff_at = n
+            if instruction == 0x55:
+                packet = _new(StatusPacket)
+                # ID 0xFE: a fast reply, sent unstuffed
+                stuffed = stuff_at + 4 <= stop and servo_id != BROADCAST_ID
+                fields = packet.__dict__
+                fields["servo_id"] = servo_id
+                if stuffed:
+                    body = unstuff(buf[idx + 7 : stop])
+                    fields["error"] = body[1]
+                    fields["params"] = body[2:]
+                else:
+                    fields["error"] = buf[idx + 8]
+                    fields["params"] = buf[idx + 9 : stop]
+            else:
+                packet = _new(InstructionPacket)
+                stuffed = stuff_at + 4 <= stop
+                fields = packet.__dict__
+                fields["servo_id"] = servo_id
+                fields["instruction"] = instruction
+                fields["params"] = unstuff(buf[idx + 7 : stop])[1:] if stuffed else buf[idx + 8 : stop]
+            frame = _new(Frame)
+            fields = frame.__dict__
+            fields["packet"] = packet
+            fields["raw"] = buf[idx:end]
+            fields["offset"] = base + idx
+            fields["stuffed"] = stuffed
+            append(frame)
+            pos = scan = end
         if final:
-            self._flush_garbage(events, buf, pos, len(buf))
-            pos = len(buf)
+            self._flush_garbage(events, buf, pos, n)
+            pos = n
         elif idx < 0:
             # keep a possible header start (FF or FF FF, or FF FF FD awaiting its 4th byte)
-            keep = len(buf)
+            keep = n
             for tail in (b"\xff\xff\xfd", b"\xff\xff", b"\xff"):
                 if buf.endswith(tail):
-                    keep = len(buf) - len(tail)
+                    keep = n - len(tail)
                     break
             if keep - pos >= GARBAGE_FLUSH:
                 self._flush_garbage(events, buf, pos, keep)
@@ -174,11 +264,12 @@ class StreamParser:
             if idx - pos >= GARBAGE_FLUSH:
                 self._flush_garbage(events, buf, pos, idx)
                 pos = idx
-        del buf[:pos]
-        self._base += pos
+        if pos:
+            self._buf = buf[pos:]
+            self._base += pos
         return events
 
-    def _check_header(self, buf: bytearray, idx: int) -> Optional[str]:
+    def _check_header(self, buf: bytes, idx: int) -> Optional[str]:
         """Why the candidate at idx is not a packet start, or None."""
         if buf[idx + 3] != 0x00:
             return f"reserved byte after header is 0x{buf[idx + 3]:02X}, not 0x00"
@@ -194,11 +285,11 @@ class StreamParser:
             return f"impossible length {length} for a status packet (at least 4)"
         return None
 
-    def _note(self, reason: str) -> None:
+    def _note(self, reason: Optional[str]) -> None:
         if self._reason is None:
             self._reason = reason
 
-    def _flush_garbage(self, events: List[Event], buf: bytearray, start: int, end: int) -> None:
+    def _flush_garbage(self, events: List[Event], buf: bytes, start: int, end: int) -> None:
         if end > start:
             reason = self._reason or "no packet header (FF FF FD 00) in these bytes"
             kind = GARBAGE
@@ -209,43 +300,42 @@ class StreamParser:
             events.append(BadFrame(kind, reason, bytes(buf[start:end]), self._base + start))
         self._reason = None
 
-    def _take_packet(self, events: List[Event], buf: bytearray, idx: int, end: int) -> int:
-        """Emit the packet at buf[idx:end] (or why it is bad); return where parsing resumes."""
-        servo_id = buf[idx + 4]
-        instruction = buf[idx + 7]
-        expected = crc16(memoryview(buf)[idx : end - 2])
-        received = buf[end - 2] | (buf[end - 1] << 8)
-        if expected != received:
-            nxt = _header_at(buf, idx + 1, end)
-            cut = nxt if nxt >= 0 else end
-            note = "" if cut == end else f"; a header starts {cut - idx} bytes in, resuming there"
-            events.append(
-                BadFrame(
-                    BAD_CRC,
-                    f"CRC bad: expected 0x{expected:04X}, received 0x{received:04X}{note}",
-                    bytes(buf[idx:cut]),
-                    self._base + idx,
-                    servo_id=servo_id,
-                    instruction=instruction,
-                    crc_expected=expected,
-                    crc_received=received,
-                )
+    def _truncated(self, events: List[Event], buf: bytes, pos: int, idx: int, length: int) -> int:
+        """At the end of the stream: the packet at idx is cut short. Return where parsing resumes."""
+        nxt = _header_at(buf, idx + 1, len(buf))
+        cut = nxt if nxt >= 0 else len(buf)
+        self._flush_garbage(events, buf, pos, idx)
+        events.append(
+            BadFrame(
+                TRUNCATED,
+                f"truncated: length field says {length} bytes after it, only {cut - idx - 7} arrived",
+                bytes(buf[idx:cut]),
+                self._base + idx,
+                servo_id=buf[idx + 4],
+                instruction=buf[idx + 7] if cut > idx + 7 else None,
             )
-            return cut
-        raw = bytes(buf[idx:end])
-        body = raw[7:-2]
-        if instruction == Instruction.STATUS and servo_id == BROADCAST_ID:
-            stuffed = False  # fast reply: sent unstuffed
-        else:
-            stuffed = STUFFED in body
-            if stuffed:
-                body = unstuff(body)
-        if instruction == Instruction.STATUS:
-            packet: Packet = StatusPacket(servo_id, body[1], body[2:])
-        else:
-            packet = InstructionPacket(servo_id, instruction, body[1:])
-        events.append(Frame(packet, raw, self._base + idx, stuffed))
-        return end
+        )
+        return cut
+
+    def _bad_crc(self, events: List[Event], buf: bytes, idx: int, end: int, expected: int) -> int:
+        """The packet at buf[idx:end] failed its CRC: report it; return where parsing resumes."""
+        received = buf[end - 2] | (buf[end - 1] << 8)
+        nxt = _header_at(buf, idx + 1, end)
+        cut = nxt if nxt >= 0 else end
+        note = "" if cut == end else f"; a header starts {cut - idx} bytes in, resuming there"
+        events.append(
+            BadFrame(
+                BAD_CRC,
+                f"CRC bad: expected 0x{expected:04X}, received 0x{received:04X}{note}",
+                bytes(buf[idx:cut]),
+                self._base + idx,
+                servo_id=buf[idx + 4],
+                instruction=buf[idx + 7],
+                crc_expected=expected,
+                crc_received=received,
+            )
+        )
+        return cut
 
 
 def parse_all(data: bytes, max_length: int = DEFAULT_MAX_LENGTH) -> List[Event]:

@@ -139,7 +139,8 @@ def test_decode_skipped_bytes_and_exit_1():
     result = run("frame", "decode", "--json", "00 11", spaced(v.PING_1))
     entries = json.loads(result.stdout)
     assert result.exit_code == 1
-    assert entries[0] == {"kind": "skipped", "offset": 0, "raw": "00 11", "length": 2, "reason": "no packet header (FF FF FD 00) in these bytes", "reason_code": "garbage", "index": 0}
+    # "time" (null without timestamps) is in every entry since captures may carry times
+    assert entries[0] == {"kind": "skipped", "offset": 0, "time": None, "raw": "00 11", "length": 2, "reason": "no packet header (FF FF FD 00) in these bytes", "reason_code": "garbage", "index": 0}
 
 
 @pytest.mark.parametrize(
@@ -187,3 +188,131 @@ def test_decode_stuffed_packet_is_marked():
     wire = bytes.fromhex(json.loads(run("frame", "encode", "write", "1", "116", "FFFFFD00", "--json").stdout)["hex"])
     entry = json.loads(run("frame", "decode", "--json", spaced(wire)).stdout)[0]
     assert entry["stuffed"] is True and entry["fields"]["data"] == "FF FF FD 00"
+
+
+# ---------------------------------------------------------------- captures at scale (decode --file)
+from tests.capture import streams as cs  # noqa: E402
+
+LOOP, LOOP_MARKS = cs.control_loop()
+LOOP_DATA = bytes(LOOP.data)
+
+
+def capture_file(tmp_path, name, content):
+    path = tmp_path / name
+    path.write_bytes(content if isinstance(content, bytes) else content.encode())
+    return str(path)
+
+
+def test_decode_json_list_is_streamed_byte_for_byte_as_one_document(tmp_path):
+    path = capture_file(tmp_path, "loop.bin", LOOP_DATA)
+    result = run("frame", "decode", "--file", path, "--json")
+    entries = json.loads(result.stdout)
+    assert result.stdout == json.dumps(entries, indent=2) + "\n"
+    assert len(entries) == len(LOOP.expect) and result.exit_code == 1
+
+
+@pytest.mark.parametrize(
+    "name,make",
+    [
+        ("loop.txt", lambda: cs.hex_lines(LOOP_DATA)),
+        ("loop.xxd", lambda: cs.xxd(LOOP_DATA)),
+        ("loop.hd", lambda: cs.hexdump_c(LOOP_DATA)),
+        ("loop.csv", lambda: cs.logic2_csv(LOOP_DATA, LOOP.times)),
+    ],
+)
+def test_decode_any_format_gives_the_same_packets(tmp_path, name, make):
+    reference = json.loads(run("frame", "decode", "--file", capture_file(tmp_path, "ref.bin", LOOP_DATA), "--json").stdout)
+    got = json.loads(run("frame", "decode", "--file", capture_file(tmp_path, name, make()), "--json").stdout)
+    strip = lambda entries: [{k: v for k, v in e.items() if k not in ("time", "latency_s")} for e in entries]  # noqa: E731
+    assert strip(got) == strip(reference)
+
+
+def test_decode_jsonl_with_times_and_latency(tmp_path):
+    path = capture_file(tmp_path, "loop.csv", cs.logic1_csv(LOOP_DATA, LOOP.times))
+    result = run("frame", "decode", "--file", path, "--format", "csv", "--format", "jsonl")
+    lines = result.stdout.splitlines()
+    assert len(lines) == len(LOOP.expect)
+    first, reply = json.loads(lines[0]), json.loads(lines[1])
+    assert first["time"] == pytest.approx(LOOP.times[0]) and first["reply_to"] is None and first["replies"] == [1]
+    assert reply["reply_to"] == 0 and 250e-6 < reply["latency_s"] < 270e-6 and reply["unsolicited"] is False
+
+
+def test_decode_text_shows_time_pairing_missing_and_retries(tmp_path):
+    path = capture_file(tmp_path, "loop.csv", cs.logic2_csv(LOOP_DATA, LOOP.times))
+    lines = run("frame", "decode", "--file", path).stdout.splitlines()
+    assert lines[0] == "@0 t=0.001020 instruction :: Ping ID 1"
+    assert any(line.startswith("    answers frame #0, 0.2") and line.endswith(" ms after it") for line in lines)
+    assert "    no reply from ID 3" in lines and "    no reply from ID 2" in lines
+    assert f"    retry of frame #{LOOP_MARKS['read_lost']}, which got no good reply" in lines
+    assert "    answers nothing: no instruction just before it asked this ID for a reply" in lines
+
+
+def test_decode_summary_text_and_json(tmp_path):
+    path = capture_file(tmp_path, "loop.csv", cs.logic2_csv(LOOP_DATA, LOOP.times))
+    result = run("frame", "decode", "--file", path, "--summary")
+    assert result.exit_code == 1  # bad CRC and skipped bytes
+    text = result.stdout.splitlines()
+    assert text[0].startswith(f"capture: {len(LOOP_DATA)} bytes (CSV with columns 'data' and 'start_time')")
+    assert "exchanges: 2 missing replies, 2 retries, 2 replies answering nothing" in text
+    assert any(line.split()[:4] == ["1", "5", "6", "2"] for line in text)  # ID 1: 5 sent, 6 status, 2 bad CRC
+    doc = json.loads(run("frame", "decode", "--file", path, "--summary", "--json").stdout)
+    assert doc["packets"] == 29 and doc["by_id"]["1"]["latency_s"]["count"] == 6
+
+
+def test_decode_filters(tmp_path):
+    path = capture_file(tmp_path, "loop.bin", LOOP_DATA)
+    by_id = json.loads(run("frame", "decode", "--file", path, "--json", "--id", "5").stdout)
+    assert [e["index"] for e in by_id] == [LOOP_MARKS["unsolicited"]]
+    reads = json.loads(run("frame", "decode", "--file", path, "--json", "--instruction", "read").stdout)
+    assert {e["instruction"] for e in reads} == {"read", "status"}
+    goal = json.loads(run("frame", "decode", "--file", path, "--json", "--item", "Goal Position", "--model", "XM430-W350").stdout)
+    assert {e["instruction"] for e in goal} == {"sync_write", "write", "status"}
+    errors = run("frame", "decode", "--file", path, "--json", "--errors-only")
+    assert errors.exit_code == 1 and all(
+        e["kind"] == "skipped" or not e["crc_ok"] or e.get("error") or e.get("missing_replies") or e.get("unsolicited") or e.get("retry_of") is not None
+        for e in json.loads(errors.stdout)
+    )
+
+
+def test_decode_exit_status_follows_what_is_shown(tmp_path):
+    path = capture_file(tmp_path, "loop.bin", LOOP_DATA)
+    assert run("frame", "decode", "--file", path, "--id", "5").exit_code == 0
+    assert run("frame", "decode", "--file", path, "--id", "1").exit_code == 1  # ID 1's damaged reply
+
+
+def test_decode_models_from_a_bus_file(tmp_path, bench):
+    from dxlcli.protocol import builders as b, encode
+
+    stream = encode(b.write(3, 104, cs.le(-5))) + encode(b.write(1, 116, cs.le(512)))
+    result = run("frame", "decode", "--json", "--bus", str(bench), "--units", spaced(stream))
+    first, second = json.loads(result.stdout)
+    assert first["fields"]["item"] == "Goal Velocity" and first["fields"]["item_value"] == -5
+    assert first["fields"]["unit"] == "rpm" and second["summary"].startswith("Write Goal Position = 512 (45.056 deg)")
+    dump = tmp_path / "dump.yaml"
+    dump.write_text("dxlcli_dump: 1\nservos:\n  - {id: 3, model: XL430-W250, model_number: 1060, firmware: 46, items: {}}\n")
+    result = run("frame", "decode", "--json", "--bus", str(dump), spaced(stream))
+    assert json.loads(result.stdout)[0]["summary"] == "Write Goal Velocity = -5 to ID 3"
+
+
+@pytest.mark.parametrize(
+    "args,message",
+    [
+        (["--format", "csv", "--format", "xxd", "--file", "x"], "Error: --format given two input formats (csv, xxd); give one, plus jsonl for the output if wanted"),
+        (["--format", "xxd", "FF"], "Error: --format xxd reads a file or stdin; arguments are hex"),
+        (["--bus", "/nonexistent.yaml", "FF"], "Error: bus file /nonexistent.yaml does not exist"),
+        (["--instruction", "teleport", "FF"], "Error: unknown instruction 'teleport'; use one of: "),
+        (["--item", "Goal Postion", "--model", "XM430-W350", "FF"], "Error: no item 'Goal Postion' on XM430-W350; did you mean 'Goal Position'?"),
+    ],
+)
+def test_decode_option_errors(args, message):
+    result = run("frame", "decode", *args)
+    assert result.exit_code == 2
+    assert stderr_of(result).strip().startswith(message)
+
+
+def test_decode_binary_on_stdin_and_empty_input(tmp_path):
+    result = run("frame", "decode", "--json", input=v.PING_1 + v.PING_1_STATUS)
+    assert [e["kind"] for e in json.loads(result.stdout)] == ["instruction", "status"]
+    empty = capture_file(tmp_path, "empty.bin", b"")
+    result = run("frame", "decode", "--file", empty)
+    assert result.exit_code == 2 and stderr_of(result).strip() == "Error: no bytes to decode" and result.stdout == ""

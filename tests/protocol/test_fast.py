@@ -22,14 +22,28 @@ def test_layout_and_running_crc():
 
 
 @given(slots_strategy())
-def test_split_with_and_without_lengths(slots):
+def test_split_with_lengths_is_exact(slots):
+    reply = split_fast_reply(encode_fast_reply(slots), [len(d) for _, _, d in slots])
+    assert reply.problem is None
+    assert [(s.servo_id, s.error, s.data) for s in reply.slots] == [tuple(x) for x in slots]
+
+
+@given(slots_strategy())
+def test_split_without_lengths_is_self_consistent(slots):
+    """Without the request, boundaries come from the running CRCs. A chance CRC match
+    (1 in 65536 a position) can put one elsewhere, so what is checked is that every
+    split reported clean is a valid reading of the same bytes."""
     wire = encode_fast_reply(slots)
-    for lengths in ([len(d) for _, _, d in slots], None):
-        reply = split_fast_reply(wire, lengths)
-        if lengths is None and reply.problem:
-            continue  # boundary inference can be fooled by a chance CRC match; lengths never are
-        assert reply.problem is None
-        assert [(s.servo_id, s.error, s.data) for s in reply.slots] == [tuple(x) for x in slots]
+    reply = split_fast_reply(wire)
+    if reply.problem is None:
+        assert all(s.crc_ok for s in reply.slots)
+        assert encode_fast_reply([(s.servo_id, s.error, s.data) for s in reply.slots]) == wire
+
+
+def test_split_without_lengths_on_ordinary_slots():
+    slots = [(1, 0, (2048).to_bytes(4, "little")), (2, 0, (1000).to_bytes(4, "little")), (3, 0x80, b"\x07")]
+    reply = split_fast_reply(encode_fast_reply(slots))
+    assert reply.problem is None and [(s.servo_id, s.error, s.data) for s in reply.slots] == slots
 
 
 def test_cut_short_chain_keeps_good_slots():

@@ -1,0 +1,282 @@
+"""How fast `dxl frame decode` reads a capture, against what a bus can carry.
+
+    python bench/bench_decode.py [--mb 20] [--memory-mb 200] [--skip-memory]
+
+Builds a realistic mixed half-duplex stream from the protocol builders (a
+control loop of Sync Read + 6 replies and Sync Write, with reads, writes,
+pings, bulk and fast reads, error statuses, retries after a lost reply, CRC
+damage, truncation, collisions and baud-rate garbage), then times:
+
+- parse only:   StreamParser events (what every mode pays)
+- summary:      parse + pairing + the --summary counters (no entry dicts)
+- entries:      parse + pairing + a JSON-ready dict per packet
+- full JSON:    entries + json.dumps of each (what --format jsonl writes)
+- json list:    entries, indented as --json writes them
+
+and prints MB/s (CPU time, best of --repeat) and the ratio against 1.05 MB/s,
+what the fastest DYNAMIXEL rate (10.5 Mbps, 10 bits a byte) carries. Then it
+writes captures of 2 MB and --memory-mb MB (a fifth of it for the slower JSON
+mode) to a temporary folder and decodes each in a child process, printing the
+peak RSS: the same figure for both sizes means memory stays flat.
+Imports dxlcli only; no third-party packages.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import random
+import struct
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+from typing import Callable, List
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from dxlcli.protocol import builders as b  # noqa: E402
+from dxlcli.protocol import encode, encode_status  # noqa: E402
+from dxlcli.protocol.fast import encode_fast_reply  # noqa: E402
+from dxlcli.protocol.packets import StatusPacket  # noqa: E402
+
+BUS_MB_S = 10.5e6 / 10 / 1e6  # 10.5 Mbps at 10 bits a byte = 1.05 MB/s
+IDS = [1, 2, 3, 4, 5, 6]
+
+
+def realistic_stream(size: int, seed: int = 1) -> bytes:
+    """About ``size`` bytes of mixed traffic with values that change (so nothing repeats exactly)."""
+    rng = random.Random(seed)
+    out = bytearray()
+    position = {i: rng.randrange(0, 4096) for i in IDS}
+    cycle = 0
+
+    def reply(servo_id: int, params: bytes, error: int = 0) -> bytes:
+        return encode_status(StatusPacket(servo_id, error, params))
+
+    def damage(packet: bytes) -> bytes:
+        roll = rng.random()
+        if roll < 0.004:  # one byte flipped: CRC bad
+            i = rng.randrange(7, len(packet))
+            return packet[:i] + bytes((packet[i] ^ (1 << rng.randrange(8)),)) + packet[i + 1 :]
+        if roll < 0.006:  # cut short by a collision
+            return packet[: rng.randrange(5, len(packet))]
+        if roll < 0.009:  # baud-rate garbage in front
+            return bytes(rng.randrange(256) for _ in range(rng.randrange(1, 12))) + packet
+        return packet
+
+    sync_read = encode(b.sync_read(132, 4, IDS))
+    while len(out) < size:
+        cycle += 1
+        out += damage(sync_read)
+        for servo_id in IDS:
+            position[servo_id] = (position[servo_id] + rng.randrange(-40, 41)) % 4096
+            if rng.random() < 0.003:
+                continue  # a reply lost
+            out += damage(reply(servo_id, struct.pack("<i", position[servo_id])))
+        goals = {i: struct.pack("<i", (position[i] + rng.randrange(-200, 200)) % 4096) for i in IDS}
+        out += damage(encode(b.sync_write(116, 4, goals)))
+        if cycle % 5 == 0:
+            servo_id = rng.choice(IDS)
+            request = encode(b.read(servo_id, 146, 1))
+            out += damage(request)
+            if rng.random() < 0.05:  # no reply: the host retries the same read
+                out += damage(request)
+            out += damage(reply(servo_id, bytes((rng.randrange(30, 45),))))
+        if cycle % 7 == 0:
+            servo_id = rng.choice(IDS)
+            out += damage(encode(b.write(servo_id, 102, struct.pack("<h", rng.randrange(-300, 300)))))
+            out += damage(reply(servo_id, b"", 0x07 if rng.random() < 0.02 else 0))
+        if cycle % 11 == 0:
+            out += damage(encode(b.bulk_read([(1, 132, 4), (2, 146, 1), (3, 128, 4)])))
+            out += damage(reply(1, struct.pack("<i", position[1])))
+            out += damage(reply(2, bytes((rng.randrange(30, 45),))))
+            out += damage(reply(3, struct.pack("<i", rng.randrange(-50, 50))))
+        if cycle % 13 == 0:
+            out += damage(encode(b.sync_read(132, 4, IDS, fast=True)))
+            out += damage(encode_fast_reply([(i, 0, struct.pack("<i", position[i])) for i in IDS]))
+        if cycle % 97 == 0:
+            servo_id = rng.choice(IDS)
+            out += encode(b.ping(servo_id)) + reply(servo_id, struct.pack("<HB", 1020, 52))
+    return bytes(out[:size])
+
+
+# ---------------------------------------------------------------- stages
+CHUNK = 1 << 16
+
+
+def chunks(data: bytes):
+    view = memoryview(data)
+    for pos in range(0, len(data), CHUNK):
+        yield bytes(view[pos : pos + CHUNK])
+
+
+def parse_only(data: bytes) -> int:
+    from dxlcli.capture.pairing import CAPTURE_MAX_LENGTH
+    from dxlcli.protocol import StreamParser
+
+    parser = StreamParser(CAPTURE_MAX_LENGTH)  # as `dxl frame decode` parses
+    count = 0
+    for chunk in chunks(data):
+        count += len(parser.feed(chunk))
+    return count + len(parser.close())
+
+
+def summary(data: bytes) -> int:
+    from dxlcli.capture import iter_records
+    from dxlcli.ops.capture_summary import CaptureSummary
+
+    totals = CaptureSummary()
+    for record in iter_records(((c, None) for c in chunks(data))):
+        totals.add(record)
+    return totals.document()["packets"]
+
+
+def entries(data: bytes) -> int:
+    from dxlcli.ops.frames import decode_chunks
+
+    count = 0
+    for _ in decode_chunks(((c, None) for c in chunks(data))):
+        count += 1
+    return count
+
+
+def full_json(data: bytes) -> int:
+    from dxlcli.ops.frames import decode_chunks
+
+    dumps = json.JSONEncoder(separators=(",", ":")).encode
+    size = 0
+    for entry in decode_chunks(((c, None) for c in chunks(data))):
+        size += len(dumps(entry))
+    return size
+
+
+def json_list(data: bytes) -> int:
+    """What --json writes: the list, item by item, indented (json's indent path is pure Python)."""
+    from dxlcli.ops.frames import decode_chunks
+
+    pretty = json.JSONEncoder(indent=2).encode
+    size = 0
+    for entry in decode_chunks(((c, None) for c in chunks(data))):
+        size += len(pretty(entry).replace("\n", "\n  "))
+    return size
+
+
+STAGES: List[tuple] = [
+    ("parse only", parse_only),
+    ("summary", summary),
+    ("entries", entries),
+    ("full JSON", full_json),
+    ("json list", json_list),
+]
+
+
+def timed(function: Callable[[bytes], int], data: bytes, repeat: int) -> float:
+    """Best CPU time of ``repeat`` runs: CPU, not wall, time, so other work on the machine counts less."""
+    from dxlcli.ops.frames import relaxed_gc
+
+    best = float("inf")
+    for _ in range(repeat):
+        with relaxed_gc():  # as `dxl frame decode` runs
+            started = time.process_time()
+            function(data)
+            best = min(best, time.process_time() - started)
+    return best
+
+
+def loop_ns() -> float:
+    """This machine's speed: ns per iteration of an empty Python loop (a fast desktop: about 10)."""
+    started = time.process_time()
+    for _ in range(5_000_000):
+        pass
+    return (time.process_time() - started) / 5_000_000 * 1e9
+
+
+# ---------------------------------------------------------------- memory
+MEMORY_CHILD = """
+import json, resource, sys
+sys.path.insert(0, sys.argv[1])
+from dxlcli.capture import iter_records, open_capture
+from dxlcli.ops.capture_summary import CaptureSummary
+from dxlcli.ops.frames import decode_chunks, relaxed_gc
+dumps = json.JSONEncoder(separators=(",", ":")).encode
+with open(sys.argv[2], "rb") as handle, relaxed_gc():
+    capture = open_capture(handle, "auto", sys.argv[2])
+    n = 0
+    if sys.argv[3] == "summary":
+        totals = CaptureSummary()
+        for record in iter_records(capture.chunks()):
+            totals.add(record)
+            n += 1
+    else:
+        out = open("/dev/null", "w")
+        for entry in decode_chunks(capture.chunks()):
+            out.write(dumps(entry) + "\\n")
+            n += 1
+peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+try:  # ru_maxrss survives exec on Linux (it counts the forking parent): prefer this process's own high-water mark
+    with open("/proc/self/status") as status:
+        peak = next(int(line.split()[1]) for line in status if line.startswith("VmHWM:"))
+except (OSError, StopIteration):
+    pass
+print(n, peak)
+"""
+
+
+def peak_rss_kb(path: str, mode: str) -> tuple:
+    done = subprocess.run([sys.executable, "-c", MEMORY_CHILD, str(ROOT), path, mode], capture_output=True, text=True, check=True)
+    entries_seen, rss = done.stdout.split()
+    return int(entries_seen), int(rss)
+
+
+def memory(sizes_mb: List[int], sample: bytes) -> None:
+    """Peak RSS of a child decoding files of growing size: flat means streaming."""
+    with tempfile.TemporaryDirectory() as folder:
+        for mode, size_mb in sizes_mb:
+            path = os.path.join(folder, f"{size_mb}.bin")
+            with open(path, "wb") as handle:
+                written = 0
+                while written < size_mb << 20:
+                    piece = sample[: (size_mb << 20) - written]
+                    handle.write(piece)
+                    written += len(piece)
+            started = time.perf_counter()
+            seen, rss = peak_rss_kb(path, mode)
+            took = time.perf_counter() - started
+            print(f"  {mode:<8} {size_mb:>5} MB file: {seen:>9} entries, peak RSS {rss / 1024:6.1f} MB, {took:6.1f} s")
+            os.remove(path)
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("--mb", type=float, default=20.0, help="size of the generated stream (MB)")
+    parser.add_argument("--repeat", type=int, default=1, help="best of N runs per stage")
+    parser.add_argument("--memory-mb", type=int, default=200, help="size of the largest streamed capture for the memory check")
+    parser.add_argument("--skip-memory", action="store_true")
+    parser.add_argument("--stages", default="", help="comma separated subset: parse,summary,entries,full,json (none: memory only)")
+    args = parser.parse_args()
+
+    started = time.perf_counter()
+    data = realistic_stream(int(args.mb * 1e6))
+    print(f"stream: {len(data) / 1e6:.1f} MB built in {time.perf_counter() - started:.1f} s; "
+          f"{parse_only(data[:1_000_000])} events in its first MB")
+    wanted = {s.strip() for s in args.stages.split(",") if s.strip()}
+    print(f"Python {sys.version.split()[0]}, one core, {loop_ns():.1f} ns per empty loop iteration, load {os.getloadavg()[0]:.1f}; "
+          f"CPU time; ratio = MB/s over the {BUS_MB_S:.2f} MB/s of a 10.5 Mbps bus")
+    for name, function in STAGES:
+        if wanted and name.split()[0].lower() not in wanted:
+            continue
+        seconds = timed(function, data, args.repeat)
+        rate = len(data) / seconds / 1e6
+        print(f"  {name:<11} {seconds:6.2f} s  {rate:6.2f} MB/s  x{rate / BUS_MB_S:5.1f}")
+    if not args.skip_memory:
+        print("memory (peak RSS of a child process decoding a file, streaming; json = entries built and serialised):")
+        big = args.memory_mb
+        memory([("summary", 2), ("summary", big), ("json", 2), ("json", max(2, big // 5))], data)
+
+
+if __name__ == "__main__":
+    main()

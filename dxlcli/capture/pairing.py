@@ -1,0 +1,322 @@
+"""Parser events -> records: each status packet tied to the instruction it answers.
+
+A half-duplex bus carries one exchange at a time: an instruction, then the
+status packets it implies (``protocol.instructions``: one from the addressed
+ID, one per listed ID in order for Sync/Bulk Read, one combined packet from
+0xFE for the Fast reads, any number for a broadcast Ping, none for broadcasts
+and Sync/Bulk Write). A ``RecordStream`` keeps the exchange open until its
+replies are in or the next instruction starts it over, then releases its
+records in stream order, with:
+
+- ``reply_to``/``latency_s`` on a status that answers (latency: the time of
+  the reply's first byte minus that of the request's last byte, when the
+  capture has times; a Sync Read's later replies include the earlier ones),
+- ``replies`` (indices) and ``missing`` (IDs that never answered) on the
+  instruction; ``retry_of`` when it repeats, byte for byte, the instruction
+  just before it, which went unanswered or got a bad (CRC) reply,
+- ``unsolicited`` on a good status that answers nothing.
+
+Status Return Level: a servo set to 0 or 1 never answers writes. So a write
+(any instruction other than Ping and the reads) that goes unanswered is
+flagged only for an ID seen answering such an instruction earlier in the
+capture. A damaged (bad CRC) instruction may draw a CRC Error status from its
+ID; its silence is never flagged. An exchange held open for ``HOLD_LIMIT``
+records is closed, so memory stays bounded whatever the stream.
+Imports only the stdlib and protocol.
+"""
+
+from __future__ import annotations
+
+from collections import deque
+from typing import Deque, Iterable, Iterator, List, Optional, Tuple
+
+from dxlcli.protocol import BROADCAST_ID, INSTRUCTIONS, MAX_ID, BadFrame, Event, Frame, Instruction, Reply, StatusPacket, StreamParser
+from dxlcli.protocol.parser import BAD_CRC
+
+# Longest length field taken for a packet in a capture. The protocol allows 65535, but
+# ROBOTIS' SDK never sends or accepts a packet over 1024 bytes (TXPACKET_MAX_LEN and
+# RXPACKET_MAX_LEN), and a header cut short by a collision reads the next packet's bytes
+# as its length: with 65535 the parser would wait for 64 KB (seconds, live) and CRC them.
+CAPTURE_MAX_LENGTH = 1024
+HOLD_LIMIT = 4096
+_new = object.__new__
+CRC_ERROR = 0x03  # status error number: the servo saw a bad CRC
+_READS = {code for code, info in INSTRUCTIONS.items() if info.is_read} | {Instruction.PING}
+_ANY = -1  # expected-ID wildcard: a broadcast Ping, answered by whoever is there
+
+
+class Record:
+    """One parser event and what pairing found out about it (plain attributes, set when known)."""
+
+    reply_to: Optional[int] = None
+    latency_s: Optional[float] = None
+    replies: Optional[List[int]] = None
+    missing: Optional[List[int]] = None
+    retry_of: Optional[int] = None
+    unsolicited = False
+    request = None  # the InstructionPacket a status answers, to decode its data
+
+    def __init__(self, index: int, event: Event, time: Optional[float]) -> None:
+        self.index = index
+        self.event = event
+        self.time = time
+
+    def __repr__(self) -> str:
+        return f"Record({self.index}, {type(self.event).__name__} @{self.event.offset})"
+
+
+class TimeIndex:
+    """Stream offset -> time of the latest mark at or before it (queried in rising order)."""
+
+    def __init__(self) -> None:
+        self._marks: Deque[Tuple[int, float]] = deque()
+
+    def add(self, base: int, marks: Iterable[Tuple[int, float]]) -> None:
+        self._marks.extend((base + offset, time) for offset, time in marks)
+
+    def at(self, offset: int) -> Optional[float]:
+        marks = self._marks
+        while len(marks) > 1 and marks[1][0] <= offset:
+            marks.popleft()
+        if marks and marks[0][0] <= offset:
+            return marks[0][1]
+        return None
+
+
+class _Exchange:
+    """An instruction waiting for its replies."""
+
+    __slots__ = ("record", "expected", "flag_missing", "end_time", "failed", "raw", "is_read", "seen")
+
+    def __init__(self, record: Record, expected: List[int], flag_missing: bool, end_time: Optional[float], raw: Optional[bytes], is_read: bool) -> None:
+        self.record = record
+        self.expected = expected
+        self.flag_missing = flag_missing
+        self.end_time = end_time
+        self.failed = False
+        self.raw = raw
+        self.is_read = is_read
+        self.seen = set()  # IDs that answered a broadcast Ping
+
+
+def expected_replies(frame: Frame) -> List[int]:
+    """IDs whose status packets ``frame`` (an instruction) implies, in order; [_ANY] for a broadcast Ping."""
+    packet = frame.packet
+    code = packet.instruction
+    info = INSTRUCTIONS.get(code)
+    if info is None:  # unknown instruction: a servo answers it with Instruction Error
+        return [] if packet.servo_id == BROADCAST_ID else [packet.servo_id]
+    reply = info.reply
+    if reply is Reply.ONE:
+        if packet.servo_id == BROADCAST_ID:
+            return [_ANY] if code == Instruction.PING else []
+        return [packet.servo_id]
+    if reply is Reply.PER_ID:
+        params = packet.params
+        if code == Instruction.SYNC_READ:
+            return list(params[4:]) if len(params) >= 5 else []
+        return list(params[0::5]) if params and len(params) % 5 == 0 else []
+    if reply is Reply.COMBINED:
+        return [BROADCAST_ID]
+    return []
+
+
+class RecordStream:
+    """Bytes (and times) in, records out, in stream order. Push-based: ``feed``, ``expire``, ``close``."""
+
+    def __init__(self, max_length: int = CAPTURE_MAX_LENGTH, hold_limit: int = HOLD_LIMIT) -> None:
+        self.parser = StreamParser(max_length)
+        self.hold_limit = hold_limit
+        self.timeline: Optional[TimeIndex] = None
+        self.bytes_in = 0
+        self._index = 0
+        self._open: Optional[_Exchange] = None
+        self._held: List[Record] = []
+        self._last: Optional[Tuple[bytes, bool, int]] = None  # (raw, failed, index) of the last instruction
+        self._answers_writes = set()  # IDs seen answering a non-read instruction (Status Return Level 2)
+
+    # ------------------------------------------------------------ input
+    def feed(self, data: bytes, marks: Optional[List[Tuple[int, float]]] = None) -> List[Record]:
+        """Records completed by ``data``; ``marks`` time its bytes (offsets within ``data``)."""
+        if marks:
+            if self.timeline is None:
+                self.timeline = TimeIndex()
+            self.timeline.add(self.bytes_in, marks)
+        self.bytes_in += len(data)
+        events = self.parser.feed(data)
+        return self._push(events) if events else []
+
+    def add_events(self, events: List[Event]) -> List[Record]:
+        """Records for parser events already in hand (no bytes, no times)."""
+        return self._push(events)
+
+    def expire(self) -> List[Record]:
+        """The line went quiet: close the open exchange (its missing replies are final)."""
+        out: List[Record] = []
+        if self._open is not None:
+            self._close(out)
+        return out
+
+    def close(self) -> List[Record]:
+        """End of the stream: the parser's last events, then the open exchange."""
+        out = self._push(self.parser.close())
+        if self._open is not None:
+            self._close(out)
+        return out
+
+    # ------------------------------------------------------------ pairing
+    def _push(self, events: List[Event]) -> List[Record]:
+        # The hot path of --summary: the common case (a good reply the open exchange
+        # expects) is handled inline; the rest goes to the methods below.
+        out: List[Record] = []
+        timeline = self.timeline
+        index = self._index
+        for event in events:
+            record = _new(Record)
+            fields = record.__dict__
+            fields["index"] = index
+            fields["event"] = event
+            fields["time"] = timeline.at(event.offset) if timeline is not None else None
+            index += 1
+            if event.__class__ is Frame:
+                packet = event.packet
+                if packet.__class__ is StatusPacket:
+                    exchange = self._open
+                    servo_id = packet.servo_id
+                    if (
+                        exchange is not None
+                        and exchange.raw is not None
+                        and exchange.is_read
+                        and servo_id in exchange.expected
+                        and packet.error & 0x7F != CRC_ERROR
+                        and timeline is None
+                    ):
+                        exchange.expected.remove(servo_id)
+                        request = exchange.record
+                        fields["reply_to"] = request.index
+                        fields["request"] = request.event.packet
+                        request.replies.append(index - 1)
+                        self._held.append(record)
+                        if not exchange.expected:
+                            self._close(out)
+                    else:
+                        self._status(record, servo_id, packet.error, True, out)
+                else:
+                    self._instruction(record, event, out)
+            elif event.kind == BAD_CRC:
+                if event.instruction == Instruction.STATUS:
+                    self._status(record, event.servo_id, 0, False, out)
+                else:
+                    self._damaged_instruction(record, event, out)
+            elif self._open is not None:
+                self._held.append(record)
+                if len(self._held) >= self.hold_limit:
+                    self._close(out)
+            else:
+                out.append(record)
+        self._index = index
+        return out
+
+    def _end_time(self, event: Event) -> Optional[float]:
+        timeline = self.timeline
+        return timeline.at(event.offset + len(event.raw) - 1) if timeline is not None else None
+
+    def _instruction(self, record: Record, frame: Frame, out: List[Record]) -> None:
+        if self._open is not None:
+            self._close(out)
+        raw = frame.raw
+        last = self._last
+        if last is not None and last[1] and last[0] == raw:
+            record.retry_of = last[2]
+        record.replies = []
+        record.missing = []
+        expected = expected_replies(frame)
+        if not expected:
+            self._last = (raw, False, record.index)
+            out.append(record)
+            return
+        code = frame.packet.instruction
+        is_read = code in _READS
+        self._open = _Exchange(record, expected, True, self._end_time(frame), raw, is_read)
+        self._held = [record]
+
+    def _damaged_instruction(self, record: Record, bad: BadFrame, out: List[Record]) -> None:
+        if self._open is not None:
+            self._close(out)
+        self._last = None
+        record.replies = []
+        record.missing = []
+        if bad.servo_id is not None and bad.servo_id <= MAX_ID:
+            self._open = _Exchange(record, [bad.servo_id], False, self._end_time(bad), None, False)
+            self._held = [record]
+        else:
+            out.append(record)
+
+    def _status(self, record: Record, servo_id: Optional[int], error: int, good: bool, out: List[Record]) -> None:
+        exchange = self._open
+        if exchange is not None:
+            expected = exchange.expected
+            if servo_id in expected:
+                expected.remove(servo_id)
+                answered = True
+            elif expected and expected[0] == _ANY and servo_id not in exchange.seen:
+                exchange.seen.add(servo_id)
+                answered = True
+            else:
+                answered = False
+        else:
+            answered = False
+        if answered:
+            request = exchange.record
+            record.reply_to = request.index
+            request.replies.append(record.index)
+            if good:
+                if exchange.raw is not None:
+                    record.request = request.event.packet
+                if not exchange.is_read and exchange.raw is not None:
+                    self._answers_writes.add(servo_id)
+                if error & 0x7F == CRC_ERROR:
+                    exchange.failed = True
+            else:
+                exchange.failed = True
+            if record.time is not None and exchange.end_time is not None:
+                record.latency_s = round(record.time - exchange.end_time, 9)
+            self._held.append(record)
+            if not expected:
+                self._close(out)
+            return
+        if good:
+            record.unsolicited = True
+        if exchange is not None:
+            self._held.append(record)
+            if len(self._held) >= self.hold_limit:
+                self._close(out)
+        else:
+            out.append(record)
+
+    def _close(self, out: List[Record]) -> None:
+        exchange = self._open
+        self._open = None
+        request = exchange.record
+        if exchange.flag_missing:
+            missing = [
+                i for i in exchange.expected
+                if i != _ANY and (exchange.is_read or i in self._answers_writes)
+            ]
+            request.missing = missing
+            if missing:
+                exchange.failed = True
+        if exchange.raw is not None:
+            self._last = (exchange.raw, exchange.failed, request.index)
+        out.extend(self._held)
+        self._held = []
+
+
+def iter_records(chunks: Iterable[Tuple[bytes, Optional[List[Tuple[int, float]]]]], max_length: int = CAPTURE_MAX_LENGTH) -> Iterator[Record]:
+    """Records for a whole capture given as ``(bytes, marks)`` chunks, streaming."""
+    stream = RecordStream(max_length)
+    for data, marks in chunks:
+        records = stream.feed(data, marks)
+        if records:
+            yield from records
+    yield from stream.close()

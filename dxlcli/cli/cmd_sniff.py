@@ -1,0 +1,88 @@
+"""`dxl sniff`: listen to a live bus (never transmit) and decode its traffic as it arrives."""
+
+from __future__ import annotations
+
+import datetime
+from typing import Optional, Tuple
+
+import click
+
+from dxlcli.cli.context import app
+from dxlcli.cli.options import baud_option, output_options, port_option
+
+
+@click.command()
+@port_option
+@baud_option
+@click.option("--model", "-m", metavar="MODEL", help="Name addresses from this model's control table.")
+@click.option("--bus", "bus_file", metavar="FILE", help="Models per ID from a 'dxl dump' file or a bus file.")
+@click.option("--units", is_flag=True, help="Also give values in their units (deg, rpm, mA ...).")
+@click.option("--id", "ids", type=click.IntRange(0, 254), multiple=True, metavar="ID", help="Only packets to or from this ID (repeatable).")
+@click.option("--instruction", "instructions", multiple=True, metavar="NAME", help="Only this instruction and its replies (repeatable).")
+@click.option("--item", metavar="NAME", help='Only packets touching this item ("Goal Position").')
+@click.option("--errors-only", is_flag=True, help="Only trouble: skipped bytes, bad CRC, error status, missing or unasked replies, retries.")
+@click.option("--summary", is_flag=True, help="On Ctrl-C (or the end of --duration), print the bus's health.")
+@click.option("--save", "save_path", metavar="FILE", help="Also write the raw bytes with times to FILE (CSV time,data; never overwrites).")
+@click.option("--max-length", type=click.IntRange(3, 65535), default=1024, show_default=True, metavar="N",
+              help="Longest length field taken as a packet; a longer claim is a bad header.")
+@click.option("--duration", type=click.FloatRange(min=0, min_open=True), metavar="SECONDS", help="Stop after this long instead of at Ctrl-C.")
+@output_options
+def sniff(
+    model: Optional[str], bus_file: Optional[str], units: bool, ids: Tuple[int, ...], instructions: Tuple[str, ...],
+    item: Optional[str], errors_only: bool, summary: bool, save_path: Optional[str], max_length: int,
+    duration: Optional[float],
+) -> None:
+    """Listen to a bus and print its traffic, decoded, as it arrives.
+
+    Use a second adapter on the bus (see docs/captures.md): dxl only ever
+    reads from the port, so it cannot disturb the traffic. Packets are shown
+    as 'dxl frame decode' shows them, with the time since the start; --json
+    prints one JSON object a line. Stop with Ctrl-C (or --duration); with
+    --summary the bus's health is printed then. --save keeps the bytes with
+    their times, for 'dxl frame decode --file FILE' later.
+
+    \b
+      dxl sniff --port /dev/ttyUSB1 --baud 1M
+      dxl sniff -p /dev/ttyUSB1 -b 57600 --id 3 --errors-only --save bus.csv
+      dxl sniff -p /dev/ttyUSB1 -b 1M --summary --duration 10
+    """
+    import time
+
+    from dxlcli.cli import render
+    from dxlcli.ops import frames
+    from dxlcli.ops.capture_summary import DecodeRun, EntryFilter
+    from dxlcli.ops.naming import stream_namer
+
+    settings = app()
+    namer = stream_namer(model, bus_file)
+    selected = EntryFilter(ids, instructions, item, errors_only, namer)
+    url = settings.port_url()
+    port = frames.open_listen_port(url, settings.baud)
+    save = None
+    try:
+        if save_path:
+            started = datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat()
+            save = frames.save_capture(save_path, f"dxl sniff {url} at {settings.baud} bps, started {started}; time: seconds since the start")
+        sniffer = frames.Sniffer(port, save, max_length=max_length)
+        run = DecodeRun(namer, selected, units, summary, f"live, {url} at {settings.baud} bps")
+        writer = render.EntryWriter("jsonl" if settings.json else "text", flush=True)
+        deadline = None if duration is None else time.monotonic() + duration
+        if not settings.quiet:
+            render.note(f"listening on {url} at {settings.baud} bps (never transmitting); Ctrl-C to stop")
+        try:
+            for entry in run.entries(sniffer.records((lambda: time.monotonic() >= deadline) if deadline else None)):
+                writer.write(entry)
+        except KeyboardInterrupt:
+            pass
+        for entry in run.entries(sniffer.finish()):
+            writer.write(entry)
+        writer.close()
+        if summary:
+            (render.emit_json_line if settings.json else render.capture_summary)(run.summary())
+        if not settings.quiet:
+            saved = f"; saved to {save_path}" if save_path else ""
+            render.note(f"{sniffer.bytes_in} bytes heard in {sniffer.elapsed():.1f} s{saved}")
+    finally:
+        if save is not None:
+            save.close()
+        port.close()

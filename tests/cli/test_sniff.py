@@ -1,0 +1,182 @@
+"""`dxl sniff` against the simulator driven by another client.
+
+A pty or a sim:// port delivers replies only to the port that wrote, so a
+second listener cannot be attached to either. The line here is pyserial's
+``loop://``: whatever is written to it comes back out of its reads. A thread
+plays the other client: it writes each instruction, hands it to the
+simulated bus (SimBus.transact, the code behind sim://) and writes the
+servos' replies after a return delay, so the sniffer hears both directions
+of one half-duplex line, as a second adapter on a real bus would.
+"""
+
+import json
+import threading
+import time
+
+import pytest
+import serial
+
+from dxlcli.capture import ListenOnly
+from dxlcli.ops import frames
+from dxlcli.protocol import builders as b
+from dxlcli.protocol import encode
+from dxlcli.sim import world
+from tests.conftest import make_runner, stderr_of
+
+STEPS = [
+    b.ping(1),
+    b.read(1, 132, 4),  # Present Position
+    b.sync_read(132, 4, [1, 2]),
+    b.write(1, 116, (1024).to_bytes(4, "little")),
+    b.read(1, 116, 4),  # Goal Position, now 1024
+    b.ping(9),  # nobody there: no reply
+]
+
+
+class OtherClient(threading.Thread):
+    """The host program on the same line: instructions, then the simulated servos' replies."""
+
+    def __init__(self, line, bus, start_s=0.1, gap_s=0.02, baud=57600):
+        super().__init__(daemon=True)
+        self.line, self.bus, self.start_s, self.gap_s, self.baud = line, bus, start_s, gap_s, baud
+        self.sent = []
+
+    def run(self):
+        time.sleep(self.start_s)
+        for packet in STEPS:
+            data = encode(packet)
+            self.line.write(data)
+            self.sent.append(data)
+            for _, reply in self.bus.transact(data, self.baud):
+                time.sleep(0.003)  # return delay plus the USB adapter's latency
+                self.line.write(reply)
+                self.sent.append(reply)
+            time.sleep(self.gap_s)
+
+
+@pytest.fixture
+def line():
+    port = serial.serial_for_url("loop://", timeout=0)
+    yield port
+    port.close()
+
+
+@pytest.fixture
+def sim_bus(bench):
+    return world.get_bus(str(bench))
+
+
+class Spy:
+    """A port that counts writes: the sniffer must make none."""
+
+    def __init__(self, port):
+        self.port, self.writes = port, 0
+
+    def read(self, size=1):
+        return self.port.read(size)
+
+    @property
+    def in_waiting(self):
+        return self.port.in_waiting
+
+    @property
+    def timeout(self):
+        return self.port.timeout
+
+    @timeout.setter
+    def timeout(self, value):
+        self.port.timeout = value
+
+    def write(self, data):
+        self.writes += 1
+        return self.port.write(data)
+
+    def close(self):
+        pass
+
+
+def sniff_cli(monkeypatch, line, *args):
+    from dxlcli.cli import cli
+
+    spy = Spy(line)
+    monkeypatch.setattr(frames, "open_listen_port", lambda url, baud: ListenOnly(spy))
+    result = make_runner().invoke(cli, ["--port", "loop://", "sniff", *args], catch_exceptions=False, prog_name="dxl")
+    return result, spy
+
+
+def test_sniffer_hears_both_directions_and_pairs_them(line, sim_bus):
+    client = OtherClient(line, sim_bus)
+    client.start()
+    sniffer = frames.Sniffer(line)
+    deadline = time.monotonic() + 0.9
+    records = list(sniffer.records(lambda: time.monotonic() > deadline)) + sniffer.finish()
+    entries = [frames.record_entry(r) for r in records]
+    assert b"".join(bytes.fromhex(e["raw"]) for e in entries) == b"".join(client.sent)
+    kinds = [(e["kind"], e["id"]) for e in entries]
+    assert kinds == [
+        ("instruction", 1), ("status", 1),
+        ("instruction", 1), ("status", 1),
+        ("instruction", 254), ("status", 1), ("status", 2),
+        ("instruction", 1), ("status", 1),
+        ("instruction", 1), ("status", 1),
+        ("instruction", 9),
+    ]
+    assert [e["reply_to"] for e in entries if e["kind"] == "status"] == [0, 2, 4, 4, 7, 9]
+    assert entries[10]["fields"]["value"] == 1024
+    assert entries[11]["missing_replies"] == [9]
+    assert all(e["time"] is not None for e in entries)
+    assert all(0 < e["latency_s"] < 0.5 for e in entries if e["kind"] == "status")
+
+
+def test_listen_port_cannot_write():
+    port = frames.open_listen_port("loop://", 57600)
+    try:
+        assert isinstance(port, ListenOnly)
+        with pytest.raises(RuntimeError, match="a sniffer never transmits"):
+            port.write(b"\x00")
+    finally:
+        port.close()
+
+
+def test_sniff_command_json_summary_and_save(monkeypatch, line, sim_bus, tmp_path, bench):
+    saved = tmp_path / "bus.csv"
+    client = OtherClient(line, sim_bus)
+    client.start()
+    result, spy = sniff_cli(monkeypatch, line, "--baud", "57600", "--duration", "0.9", "--json", "--summary", "--save", str(saved), "--bus", str(bench))
+    assert result.exit_code == 0, stderr_of(result)
+    assert spy.writes == 0
+    *packets, summary = [json.loads(text) for text in result.stdout.splitlines()]
+    assert [p["instruction"] for p in packets][:4] == ["ping", "status", "read", "status"]
+    assert packets[3]["summary"].startswith("Status from ID 1: Present Position (132) = ")
+    assert summary["format"] == "live, loop:// at 57600 bps" and summary["missing_replies"] == 1
+    assert summary["by_id"]["1"]["latency_s"]["count"] == 5
+    assert "listening on loop:// at 57600 bps (never transmitting)" in stderr_of(result)
+    # the saved capture decodes to the same packets, with the same times
+    text = saved.read_text()
+    assert text.startswith("# dxl sniff loop:// at 57600 bps, started ") and "\ntime,data\n" in text
+    from dxlcli.cli import cli
+
+    again = make_runner().invoke(cli, ["frame", "decode", "--file", str(saved), "--json", "--bus", str(bench)], catch_exceptions=False)
+    replay = json.loads(again.stdout)
+    keep = ("raw", "summary", "reply_to", "time", "latency_s", "missing_replies")
+    assert [{k: e.get(k) for k in keep} for e in replay] == [{k: p.get(k) for k in keep} for p in packets]
+
+
+def test_sniff_filters_and_text(monkeypatch, line, sim_bus):
+    client = OtherClient(line, sim_bus)
+    client.start()
+    result, _ = sniff_cli(monkeypatch, line, "--duration", "0.9", "--id", "9", "-q")
+    assert result.exit_code == 0
+    lines = result.stdout.splitlines()
+    assert lines[0].startswith("@") and lines[0].endswith(" instruction :: Ping ID 9")
+    assert "    no reply from ID 9" in lines
+    assert stderr_of(result) == ""
+
+
+def test_sniff_save_never_overwrites(monkeypatch, line, tmp_path):
+    saved = tmp_path / "bus.csv"
+    saved.write_text("keep me")
+    result, _ = sniff_cli(monkeypatch, line, "--duration", "0.1", "--save", str(saved))
+    assert result.exit_code == 2
+    assert stderr_of(result).strip() == f"Error: {saved} exists; --save never overwrites a capture: give a new name"
+    assert saved.read_text() == "keep me"
