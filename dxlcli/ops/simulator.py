@@ -18,10 +18,10 @@ def init_bench(path: str, specs: Sequence[str], force: bool) -> List[str]:
     Raises:
         InputError: bad ``ID:MODEL[@BAUD]``, or PATH exists without ``force``.
     """
-    from dxlcli.sim import world
+    from dxlcli.sim import busfile
 
-    entries = [world.parse_servo_spec(spec) for spec in specs]
-    bus = world.init_bus_file(Path(path), entries or None, force=force, labels=[f"--servo {s}" for s in specs])
+    entries = [busfile.parse_servo_spec(spec) for spec in specs]
+    bus = busfile.init_bus_file(Path(path), entries or None, force=force, labels=[f"--servo {s}" for s in specs])
     return [f"ID {s.servo_id} {s.table.model} @ {s.baud}" for s in bus.servos]
 
 

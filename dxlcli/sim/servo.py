@@ -328,13 +328,11 @@ class SimServo:
         baud_item = self.table.role("baud")
         old_baud = self.get(baud_item) if baud_item is not None else None
         self.memory[address : address + len(data)] = data
-        after = None
+        after: Optional[Callable[[], None]] = None
         if baud_item is not None and address <= baud_item.address < address + len(data):
             new_baud = self.get(baud_item)
             self._store(baud_item, old_baud)  # the reply still goes out at the old rate
-
-            def after() -> None:
-                self._store(baud_item, new_baud)
+            after = lambda: self._store(baud_item, new_baud)  # noqa: E731
 
         torque = self.table.role("torque")
         if torque is not None and address <= torque.address < address + len(data):

@@ -2,7 +2,8 @@
 
 Buses live in this module, keyed by target (like python-can's virtual
 ``channels``), so a port reopened at another baud rate finds the same servos.
-A bus file (YAML) gives the servos; EEPROM changes are written back to it.
+A bus file (YAML, read and built in busfile.py) gives the servos; EEPROM
+changes are written back to it.
 ``transact`` takes the bytes a host wrote and returns the bytes the servos
 send back, each with its start time relative to the end of the request.
 Imports protocol, registry and errors; never serial.
@@ -10,7 +11,6 @@ Imports protocol, registry and errors; never serial.
 
 from __future__ import annotations
 
-import math
 import os
 import random
 import struct
@@ -21,7 +21,6 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional, Sequence, Set, Tuple
 
-from dxlcli.errors import InputError
 from dxlcli.protocol import (
     BROADCAST_ID,
     BadFrame,
@@ -35,23 +34,13 @@ from dxlcli.protocol import (
 )
 from dxlcli.protocol.fast import encode_fast_reply
 from dxlcli.protocol.parser import BAD_CRC
-from dxlcli.registry import get_registry
 from dxlcli.sim.servo import CRC_ERROR, Response, SimServo
 
 DEFAULT_PROTOCOL1_DELAY_S = 0.0005  # 1.0 firmware's default Return Delay Time (250 x 2 us)
-MAX_BUS_FILE_BYTES = 1 << 20
 STAGGER_MODELS = ("back-to-back", "slot", "3ms")
 STAGGER_3MS_S = 0.003
 PING_REPLY_BYTES = 14
 FAST_READS = (Instruction.FAST_SYNC_READ, Instruction.FAST_BULK_READ)
-
-# The bench behind a bare sim://: two models, one servo at another rate.
-DEFAULT_BENCH: List[Dict[str, Any]] = [
-    {"id": 1, "model": "XM430-W350", "baud": 57600},
-    {"id": 2, "model": "XL430-W250", "baud": 57600},
-    {"id": 3, "model": "XM430-W350", "baud": 1000000},
-]
-
 
 @dataclass
 class Faults:
@@ -383,158 +372,6 @@ class SimBus:
 
 
 # ---------------------------------------------------------------- building buses
-def build_servos(
-    entries: List[Dict[str, Any]], where: str, labels: Optional[Sequence[str]] = None
-) -> Tuple[List[SimServo], List[Dict[str, int]]]:
-    """Servos from bus-file entries; errors name the file and entry (or ``labels[i]``).
-
-    Raises:
-        InputError: unknown model or item, bad ID or baud, bad value.
-    """
-    registry = get_registry()
-    servos, ram = [], []
-    for index, entry in enumerate(entries):
-        at = labels[index] if labels else f"{where}: servos[{index}]"
-        if not isinstance(entry, dict) or "id" not in entry or "model" not in entry:
-            raise InputError(f"{at}: each servo needs 'id' and 'model'")
-        unknown = set(entry) - {"id", "model", "baud", "firmware", "values", "ignore_writes"}
-        if unknown:
-            raise InputError(f"{at}: unknown key(s) {sorted(unknown)}; use id, model, baud, firmware, values, ignore_writes")
-        try:
-            table = registry.model(str(entry["model"]))
-        except InputError as error:
-            raise InputError(f"{at}: {error}") from None
-        servo_id = entry["id"]
-        if not isinstance(servo_id, int) or not 0 <= servo_id <= 252:
-            raise InputError(f"{at}: id {servo_id!r} must be 0..252")
-        baud = entry.get("baud", 57600)
-        values = entry.get("values") or {}
-        if not isinstance(values, dict):
-            raise InputError(f"{at}: values must be a mapping of item name to number")
-        try:
-            servo = SimServo(table, servo_id, int(baud), int(entry.get("firmware", 48)), values, bool(entry.get("ignore_writes", False)))
-        except (InputError, ValueError, TypeError) as error:
-            raise InputError(f"{at}: {error}") from None
-        servos.append(servo)
-        ram.append({k: v for k, v in values.items() if not table.item(k).eeprom})
-    return servos, ram
-
-
-def load_bus_file(path: Path, *, name: Optional[str] = None) -> SimBus:
-    """A SimBus from a bus file; messages call it ``name`` (the path as the user typed it).
-
-    Raises:
-        InputError: missing, too large, not YAML, or bad entries; the message names the file.
-    """
-    import yaml
-
-    path = Path(path)
-    shown = name or str(path)
-    try:
-        size = path.stat().st_size
-        if size > MAX_BUS_FILE_BYTES:
-            raise InputError(f"bus file {shown}: {size} bytes is more than the {MAX_BUS_FILE_BYTES} allowed")
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(f"bus file {shown} does not exist; create one with 'dxl sim init {shown}'") from None
-    except OSError as error:
-        raise InputError(f"bus file {shown}: {error.strerror}") from None
-    except yaml.YAMLError as error:
-        raise InputError(f"bus file {shown}: not valid YAML: {str(error).splitlines()[0]}") from None
-    if not isinstance(doc, dict) or not isinstance(doc.get("servos"), list):
-        raise InputError(f"bus file {shown}: expected a mapping with a 'servos' list")
-    servos, ram = build_servos(doc["servos"], f"bus file {shown}")
-    return SimBus(servos, path, ram, build_protocol1(doc.get("protocol1") or [], f"bus file {shown}"))
-
-
-def build_protocol1(entries: Any, where: str) -> List[Protocol1Device]:
-    """Protocol 1.0 devices from a bus file's ``protocol1`` list of ``{id, model_number, baud}``.
-
-    Raises:
-        InputError: not a list of such mappings.
-    """
-    if not isinstance(entries, list):
-        raise InputError(f"{where}: protocol1 must be a list of {{id, model_number, baud}}")
-    devices = []
-    for index, entry in enumerate(entries):
-        if not isinstance(entry, dict) or not isinstance(entry.get("id"), int) or not 0 <= entry["id"] <= 253:
-            raise InputError(f"{where}: protocol1[{index}] needs an 'id' 0..253 (and model_number, baud)")
-        try:
-            devices.append(Protocol1Device(entry["id"], int(entry.get("model_number", 12)), int(entry.get("baud", 1000000))))
-        except (TypeError, ValueError):
-            raise InputError(f"{where}: protocol1[{index}]: model_number and baud must be numbers") from None
-    return devices
-
-
-def parse_servo_spec(spec: str) -> Dict[str, Any]:
-    """A bus-file entry from ``ID:MODEL[@BAUD]`` (``1:XM430-W350@1000000``; ``@1M`` works too).
-
-    Raises:
-        InputError: not of that form, or the ID or baud is not a number.
-    """
-    form = "give --servo as ID:MODEL[@BAUD], e.g. 1:XM430-W350@57600"
-    head, sep, model = str(spec).partition(":")
-    if not sep or not head.strip() or not model.strip():
-        raise InputError(f"bad --servo {spec!r}; {form}")
-    model, at, baud_text = model.partition("@")
-    try:
-        servo_id = int(head.strip())
-    except ValueError:
-        raise InputError(f"bad --servo {spec!r}: ID {head.strip()!r} is not a number; {form}") from None
-    entry: Dict[str, Any] = {"id": servo_id, "model": model.strip()}
-    if at:
-        entry["baud"] = _parse_rate(baud_text.strip(), spec, form)
-    else:
-        entry["baud"] = 57600
-    return entry
-
-
-def _parse_rate(text: str, spec: str, form: str) -> int:
-    scale = 1
-    if text[-1:].lower() in ("k", "m"):
-        scale = 1000 if text[-1].lower() == "k" else 1000000
-        text = text[:-1]
-    try:
-        rate = float(text) * scale
-    except ValueError:
-        raise InputError(f"bad --servo {spec!r}: baud {text!r} is not a number; {form}") from None
-    if not math.isfinite(rate) or rate <= 0 or rate != int(rate):
-        raise InputError(f"bad --servo {spec!r}: baud must be a positive whole number of bps; {form}")
-    return int(rate)
-
-
-def init_bus_file(
-    path: Path, entries: Optional[List[Dict[str, Any]]] = None, *, force: bool = False, labels: Optional[Sequence[str]] = None
-) -> SimBus:
-    """Write a starting bus file (``entries``, or the built-in bench) and return its bus.
-
-    ``labels`` name the entries in error messages (the --servo values as typed).
-
-    Raises:
-        InputError: the file exists and ``force`` is false, or an entry is bad
-        (unknown model, ID out of range, a rate the model does not have).
-    """
-    path = Path(path)
-    if path.exists() and not force:
-        raise InputError(f"{path} already exists; use --force to overwrite it")
-    if path.exists() and path.is_dir():
-        raise InputError(f"{path} is a directory; give a file name such as {path / 'bench.yaml'}")
-    servos, ram = build_servos(list(entries or DEFAULT_BENCH), "built-in bench", labels if entries else None)
-    if not path.parent.is_dir():
-        raise InputError(f"cannot write {path}: folder {path.parent} does not exist")
-    bus = SimBus(servos, path, ram)
-    try:
-        bus.save()
-    except OSError as error:
-        raise InputError(f"cannot write {path}: {error.strerror}") from None
-    return bus
-
-
-def default_bus() -> SimBus:
-    servos, ram = build_servos(DEFAULT_BENCH, "built-in bench")
-    return SimBus(servos, None, ram)
-
-
 _BUSES: Dict[str, SimBus] = {}
 _BUSES_LOCK = threading.Lock()
 
@@ -545,7 +382,9 @@ def get_bus(target: str) -> SimBus:
     with _BUSES_LOCK:
         bus = _BUSES.get(key)
         if bus is None:
-            bus = load_bus_file(Path(key), name=target) if key else default_bus()
+            from dxlcli.sim import busfile  # busfile builds SimBus objects: imported here, not at the top
+
+            bus = busfile.load_bus_file(Path(key), name=target) if key else busfile.default_bus()
             _BUSES[key] = bus
         return bus
 
@@ -554,3 +393,12 @@ def forget_buses() -> None:
     """Drop every in-process bus (tests; a bus file is read again on next use)."""
     with _BUSES_LOCK:
         _BUSES.clear()
+
+
+def __getattr__(name: str) -> Any:
+    """The bus-file functions that lived here before busfile.py, for callers that still look here."""
+    from dxlcli.sim import busfile
+
+    if name in busfile.__all__:
+        return getattr(busfile, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
