@@ -21,8 +21,9 @@ RULES = {
     "registry": ({"errors", "registry"}, {"yaml"}),
     "capture": ({"errors", "protocol", "capture"}, set()),
     "bus": ({"errors", "protocol", "bus", "sim.__init__"}, {"serial"}),
-    "sim": ({"errors", "protocol", "registry", "sim"}, {"serial", "yaml"}),
-    "ops": ({"errors", "protocol", "registry", "capture", "bus", "sim", "ops"}, {"yaml", "serial"}),
+    "sim": ({"errors", "yamlfile", "protocol", "registry", "sim"}, {"serial", "yaml"}),
+    "ops": ({"errors", "yamlfile", "protocol", "registry", "capture", "bus", "sim", "ops"}, {"yaml", "serial"}),
+    "yamlfile": ({"errors"}, {"yaml"}),
     "cli": ({"errors", "ops", "registry", "cli", "version"}, {"click", "rich", "serial"}),
 }
 def is_stdlib(top: str) -> bool:
@@ -59,7 +60,7 @@ def imports(path: Path):
                 yield node.module, node.lineno
 
 
-MODULES = sorted(p for p in PACKAGE.rglob("*.py") if p.parent != PACKAGE or p.name == "errors.py")
+MODULES = sorted(p for p in PACKAGE.rglob("*.py") if p.parent != PACKAGE or p.name in ("errors.py", "yamlfile.py"))
 
 
 @pytest.mark.parametrize("path", MODULES, ids=[str(p.relative_to(PACKAGE)) for p in MODULES])

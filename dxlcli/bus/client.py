@@ -7,6 +7,14 @@ servos' return delay and the adapter's latency (``timeout_s`` overrides).
 Timeouts and corrupt replies are retried a bounded number of times; an error
 status never is. Reads ask the port for exactly the bytes that would complete
 the packet in progress, so nothing spins. Never imports registry.
+
+Speed (see bench/ and docs/performance.md): a unicast exchange reads the
+reply the way the general path would (the shortest packet, then what its
+length field promises) and, when those bytes are exactly one clean status
+packet from the ID asked, takes it without a StreamParser; anything else
+(an echo, garbage, stuffing, a wrong size) goes on through the parser with
+the bytes already read, so results never differ. Encoded requests for
+reads and pings are kept per (ID, address, length). Timeouts are the same.
 """
 
 from __future__ import annotations
@@ -26,6 +34,7 @@ from dxlcli.protocol import (
     StatusPacket,
     StreamParser,
     builders,
+    crc16,
     describe_error,
     encode_instruction,
     split_fast_reply,
@@ -37,8 +46,29 @@ STATUS_OVERHEAD = 11  # header(4) ID LEN(2) INST ERR CRC(2)
 DEFAULT_RETURN_DELAY_S = 0.0005  # X series default: 250 x 2 us
 MARGIN_S = 0.003  # OS scheduling and USB frame slack
 DEFAULT_RETRIES = 2
+MAX_REPLY_LENGTH = 4096  # the length field the parser accepts from a servo
+SHORTEST_PACKET = 10  # what the parser asks for first (a ping, or our own echo of one)
+STATUS_HEADER = b"\xff\xff\xfd\x00"
+STATUS_INSTRUCTION = 0x55
+TIMEOUT_SLACK_S = 0.0002  # a read may end this much after (or before) the deadline rather than retune the port
+PREPARED_MAX = 512  # encoded requests kept per Bus (a control loop reuses a handful)
+_monotonic = time.monotonic
+_new = object.__new__
+_PREFIX_CRC: Dict[int, int] = {}  # ID | total length << 8 -> CRC of a status packet's first 8 bytes
 
 Traffic = Callable[[str, bytes], None]  # ("tx" | "rx", bytes)
+
+
+def _set_timeout(port: Any, remaining: float) -> None:
+    """Let ``port``'s next read wait ``remaining`` seconds, give or take TIMEOUT_SLACK_S.
+
+    On a real port every change of ``timeout`` is a flock + tcgetattr round
+    in pyserial's _reconfigure_port, and a control loop asks for the same
+    window every time: a timeout that close is kept.
+    """
+    current = port.timeout
+    if current is None or not -TIMEOUT_SLACK_S <= current - remaining <= TIMEOUT_SLACK_S:
+        port.timeout = remaining
 
 
 def wire_time(n_bytes: int, baud: int) -> float:
@@ -87,6 +117,7 @@ class Bus:
         self.alerts: Dict[int, int] = {}  # ID -> error byte, for every status with the Alert bit
         self.status_return_levels: Dict[int, int] = {}  # known levels; 2 when unknown
         self.transactions = 0
+        self._prepared: Dict[tuple, Tuple[InstructionPacket, bytes]] = {}  # (kind, args) -> packet, wire
 
     # ------------------------------------------------------------ port
     @property
@@ -155,13 +186,15 @@ class Bus:
             raise PortError(f"port {self.url} failed while receiving: {error}; is the adapter still plugged in?") from error
         return events + parser.close()
 
-    def _read_events(self, parser: StreamParser, deadline: float) -> List[Any]:
+    def _read_events(self, parser: StreamParser, deadline: float, at_least: int = 0) -> List[Any]:
+        """The events of one read of the most of: the rest of the packet in progress, all
+        that is waiting, and ``at_least`` (no more than the replies still owed will bring)."""
         remaining = deadline - time.monotonic()
         if remaining <= 0:
             return self._final_events(parser)
         try:
-            self.port.timeout = remaining
-            want = max(parser.wanted(), self.port.in_waiting)
+            _set_timeout(self.port, remaining)
+            want = max(parser.wanted(), self.port.in_waiting, at_least)
             chunk = self.port.read(want)
         except Exception as error:
             raise PortError(f"port {self.url} failed while receiving: {error}; is the adapter still plugged in?") from error
@@ -169,22 +202,39 @@ class Bus:
             self.on_traffic("rx", chunk)
         return parser.feed(chunk) if chunk else []
 
-    def _collect(self, accept: Callable[[StatusPacket], bool], done: Callable[[], bool], deadline: float) -> List[BadFrame]:
-        """Read until ``done()`` or the deadline; hand each status packet to ``accept``."""
-        parser = StreamParser(max_length=4096)
+    def _collect(
+        self,
+        accept: Callable[[StatusPacket], bool],
+        done: Callable[[], bool],
+        deadline: float,
+        parser: Optional[StreamParser] = None,
+        events: Sequence[Any] = (),
+        owed: Optional[Callable[[], int]] = None,
+    ) -> List[BadFrame]:
+        """Read until ``done()`` or the deadline; hand each status packet to ``accept``.
+
+        ``parser`` and ``events``: a stream already begun (the fast path's bytes), handled first.
+        ``owed()``: how many replies are still to come; each is at least a bare
+        status (11 bytes), so one read may wait for that many bytes instead of
+        waking once per reply; it still returns once they are all in.
+        """
+        if parser is None:
+            parser = StreamParser(max_length=MAX_REPLY_LENGTH)
         bad: List[BadFrame] = []
-        while not done():
-            if time.monotonic() >= deadline:
-                events = self._final_events(parser)
-            else:
-                events = self._read_events(parser, deadline)
+        reading = False
+        while True:
             for event in events:
                 if isinstance(event, BadFrame):
                     bad.append(event)
                 elif isinstance(event.packet, StatusPacket):  # our own echo is an instruction: skipped
                     accept(event.packet)
-            if time.monotonic() >= deadline and not parser.buffered:
+            if done() or (reading and time.monotonic() >= deadline and not parser.buffered):
                 break
+            reading = True
+            if time.monotonic() >= deadline:
+                events = self._final_events(parser)
+            else:
+                events = self._read_events(parser, deadline, owed() * STATUS_OVERHEAD - parser.buffered if owed else 0)
         return bad
 
     # ------------------------------------------------------------ exchanges
@@ -205,6 +255,9 @@ class Bus:
             NoReplyError: an ID never answered; BadReplyError: only corrupt bytes came.
         """
         wire = encode_instruction(packet)
+        if len(reply_lengths) == 1:
+            ((servo_id, length),) = reply_lengths.items()
+            return {servo_id: self._exchange_one(packet, wire, servo_id, length, retries)}
         expected = list(reply_lengths)
         got: Dict[int, StatusPacket] = {}
         corrupt: List[BadFrame] = []
@@ -223,11 +276,130 @@ class Bus:
                     self._note_alert(status)
                     got[status.servo_id] = status
 
-            corrupt += self._collect(accept, lambda: all(i in got for i in expected), deadline)
+            corrupt += self._collect(accept, lambda: len(got) == len(expected), deadline, owed=lambda: len(expected) - len(got))
             if all(i in got for i in expected):
                 return {i: got[i] for i in expected}
         missing = [i for i in expected if i not in got]
         raise self._failure(packet, missing, corrupt, wire)
+
+    def _exchange_one(self, packet: InstructionPacket, wire: bytes, servo_id: int, data_length: int, retries: Optional[int]) -> StatusPacket:
+        """``exchange`` for one ID: the same windows, retries and errors, less work per reply."""
+        corrupt: List[BadFrame] = []
+        attempts = (self.retries if retries is None else retries) + 1
+        window = self.window(len(wire), STATUS_OVERHEAD + data_length, 1)
+        for _ in range(attempts):
+            deadline = _monotonic() + window
+            self._write(wire)
+            raw = self._read_reply(servo_id, deadline)
+            status = self._clean_status(raw, servo_id, data_length)
+            if status is None:
+                status = self._parse_reply(raw, servo_id, data_length, deadline, corrupt)
+            if status is not None:
+                return status
+        raise self._failure(packet, [servo_id], corrupt, wire)
+
+    def _read_reply(self, servo_id: int, deadline: float) -> bytes:
+        """The bytes the parser path would ask for first: the shortest packet (or
+        all that is waiting), then the rest that a header from ``servo_id`` promises.
+
+        The port's timeout is changed only when a read has to wait (see _set_timeout).
+        """
+        port = self.port
+        traffic = self.on_traffic
+        try:
+            waiting = port.in_waiting
+            if waiting < SHORTEST_PACKET:
+                remaining = deadline - _monotonic()
+                if remaining <= 0:
+                    return b""  # the parser path takes what is there at the deadline
+                _set_timeout(port, remaining)
+                waiting = SHORTEST_PACKET
+            raw = port.read(waiting)
+            if raw and traffic:
+                traffic("rx", raw)
+            got = len(raw)
+            if got >= SHORTEST_PACKET and raw[4] == servo_id and raw[:4] == STATUS_HEADER:
+                total = 7 + (raw[5] | (raw[6] << 8))
+                if got < total <= 7 + MAX_REPLY_LENGTH:
+                    if port.in_waiting < total - got:
+                        remaining = deadline - _monotonic()
+                        if remaining <= 0:
+                            return raw
+                        _set_timeout(port, remaining)
+                    more = port.read(total - got)
+                    if more:
+                        if traffic:
+                            traffic("rx", more)
+                        raw += more
+        except Exception as error:
+            raise PortError(f"port {self.url} failed while receiving: {error}; is the adapter still plugged in?") from error
+        return raw
+
+    def _parse_reply(self, raw: bytes, servo_id: int, data_length: int, deadline: float, corrupt: List[BadFrame]) -> Optional[StatusPacket]:
+        """The general path: ``raw`` and whatever follows through a StreamParser until the
+        status ``servo_id`` owes, or None at the deadline (corrupt frames go to ``corrupt``).
+        """
+        got: List[StatusPacket] = []
+
+        def accept(status: StatusPacket) -> None:
+            if status.servo_id == servo_id and not got:
+                if status.error_number == 0 and len(status.params) != data_length:
+                    return  # a reply of the wrong size is as good as corrupt
+                self._note_alert(status)
+                got.append(status)
+
+        parser = StreamParser(max_length=MAX_REPLY_LENGTH)
+        corrupt += self._collect(accept, lambda: bool(got), deadline, parser, parser.feed(raw) if raw else ())
+        return got[0] if got else None
+
+    def _clean_status(self, raw: bytes, servo_id: int, data_length: int) -> Optional[StatusPacket]:
+        """``raw`` as a status from ``servo_id`` when it starts with one that needs no parser, else None.
+
+        None for anything the parser would treat differently: another ID or
+        instruction, a bad CRC or length, stuffing to remove, a reply of the
+        wrong size. Bytes after the packet are ignored, as the parser path
+        ignores them once it has its reply.
+        """
+        size = len(raw)
+        if size < STATUS_OVERHEAD or raw[7] != STATUS_INSTRUCTION or raw[4] != servo_id or raw[:4] != STATUS_HEADER:
+            return None
+        total = 7 + (raw[5] | (raw[6] << 8))
+        end = total - 2
+        if not STATUS_OVERHEAD <= total <= size or total > 7 + MAX_REPLY_LENGTH:
+            return None
+        prefix = _PREFIX_CRC.get(servo_id | (total << 8))  # FF FF FD 00 ID LEN LEN 55 repeats: its CRC is kept
+        if prefix is None:
+            if len(_PREFIX_CRC) >= PREPARED_MAX:
+                _PREFIX_CRC.clear()
+            prefix = _PREFIX_CRC[servo_id | (total << 8)] = crc16(raw[:8])
+        if crc16(raw[8:end], prefix) != raw[end] | (raw[end + 1] << 8) or raw.find(b"\xff\xff\xfd", 7, end) >= 0:
+            return None
+        error = raw[8]
+        if error & 0x7F == 0 and end - 9 != data_length:
+            return None
+        status = _new(StatusPacket)  # frozen dataclass: fill it as the parser does, without __init__
+        fields = status.__dict__
+        fields["servo_id"] = servo_id
+        fields["error"] = error
+        fields["params"] = raw[9:end]
+        if error & 0x80:
+            self.alerts[servo_id] = error
+        return status
+
+    def _prepare(self, key: tuple, build: Callable[..., InstructionPacket], *args: int) -> Tuple[InstructionPacket, bytes]:
+        """The packet and wire bytes ``build(*args)`` gives; kept under ``key`` when every arg is an int.
+
+        Callers look ``key`` up first, and only when every arg is exactly an
+        int (True and 1.0 hash like 1 and must not find 1's entry). Only what
+        ``build`` accepted is kept, so a bad argument raises every time.
+        """
+        packet = build(*args)
+        entry = (packet, encode_instruction(packet))
+        if all(type(arg) is int for arg in args):
+            if len(self._prepared) >= PREPARED_MAX:
+                self._prepared.clear()
+            self._prepared[key] = entry
+        return entry
 
     def exchange_any(self, packet: InstructionPacket, ids: Sequence[int], data_length: int = 0) -> Optional[StatusPacket]:
         """Send once; the first status from any of ``ids`` (a write of ID is answered by the new ID), or None.
@@ -283,13 +455,17 @@ class Bus:
             f"({tries} tries); check ID, baud rate and power, or run 'dxl scan'"
         )
 
-    def _single(self, packet: InstructionPacket, data_length: int, is_read: bool) -> Optional[StatusPacket]:
+    def _single(self, packet: InstructionPacket, data_length: int, is_read: bool, wire: Optional[bytes] = None) -> Optional[StatusPacket]:
         """One unicast exchange; None when the instruction gets no status (broadcast, Status Return Level)."""
-        if packet.servo_id == BROADCAST_ID or not self._expects_status(packet.servo_id, is_read):
-            self._write(encode_instruction(packet))
+        if wire is None:
+            wire = encode_instruction(packet)
+        # with no level known every servo is at 2 and answers: the dict is not even looked into
+        if packet.servo_id == BROADCAST_ID or (self.status_return_levels and not self._expects_status(packet.servo_id, is_read)):
+            self._write(wire)
             return None
-        status = self.exchange(packet, {packet.servo_id: data_length})[packet.servo_id]
-        raise_for_status(status, packet)
+        status = self._exchange_one(packet, wire, packet.servo_id, data_length, None)
+        if status.error & 0x7F:
+            raise_for_status(status, packet)
         return status
 
     # ------------------------------------------------------------ instructions
@@ -299,9 +475,12 @@ class Bus:
         Raises:
             NoReplyError, BadReplyError, DeviceError.
         """
-        packet = builders.ping(servo_id)
-        status = self.exchange(packet, {servo_id: 3}, retries=retries)[servo_id]
-        raise_for_status(status, packet)
+        key = ("ping", servo_id)
+        entry = self._prepared.get(key) if type(servo_id) is int else None
+        packet, wire = entry or self._prepare(key, builders.ping, servo_id)
+        status = self._exchange_one(packet, wire, servo_id, 3, retries)
+        if status.error & 0x7F:
+            raise_for_status(status, packet)
         model, firmware = struct.unpack("<HB", status.params)
         return PingReply(servo_id, model, firmware, status.error)
 
@@ -360,8 +539,16 @@ class Bus:
         Raises:
             NoReplyError, BadReplyError, DeviceError.
         """
-        status = self._single(builders.read(servo_id, address, length), length, True)
-        assert status is not None  # reads always answer at levels 1 and 2
+        key = ("read", servo_id, address, length)
+        entry = self._prepared.get(key) if type(servo_id) is type(address) is type(length) is int else None
+        packet, wire = entry or self._prepare(key, builders.read, servo_id, address, length)
+        if self.status_return_levels or servo_id == BROADCAST_ID:
+            status = self._single(packet, length, True, wire)
+            assert status is not None  # reads always answer at levels 1 and 2
+        else:  # the common case, one call shorter: no level is known, so the servo answers
+            status = self._exchange_one(packet, wire, servo_id, length, None)
+            if status.error & 0x7F:
+                raise_for_status(status, packet)
         return status.params
 
     def write(self, servo_id: int, address: int, data: bytes) -> None:

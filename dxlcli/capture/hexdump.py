@@ -58,11 +58,11 @@ def _line_bytes(line: str, line_no: int, what: str) -> Tuple[Optional[int], byte
     offset = int(match.group(1), 16)
     rest = line[match.end():]
     colon = bool(match.group(2))
-    if "|" in rest:  # hexdump -C: the ASCII column sits between bars
-        rest = rest[: rest.index("|")]
-    elif colon:  # xxd: two spaces before the ASCII column
+    if colon:  # xxd: two spaces before the ASCII column (which may itself hold a '|')
         rest = rest.lstrip(" ")
         rest = rest.split("  ", 1)[0]
+    elif "|" in rest:  # hexdump -C: the ASCII column sits between bars
+        rest = rest[: rest.index("|")]
     tokens = rest.split()
     groups: List[str] = []
     for token in tokens:
@@ -75,9 +75,10 @@ def _line_bytes(line: str, line_no: int, what: str) -> Tuple[Optional[int], byte
     swap = not colon and width == 4 and "|" not in line
     data = bytes.fromhex("".join(groups))
     if swap:
-        swapped = bytearray(len(data))
-        swapped[0::2] = data[1::2]
-        swapped[1::2] = data[0::2]
+        swapped = bytearray(data)
+        even = len(data) - len(data) % 2  # a last lone byte (odd group) stays where it is
+        swapped[0:even:2] = data[1:even:2]
+        swapped[1:even:2] = data[0:even:2]
         data = bytes(swapped)
     return offset, data, swap
 

@@ -26,6 +26,7 @@ from __future__ import annotations
 
 import csv
 import datetime
+import math
 import re
 from dataclasses import dataclass
 from typing import IO, Iterable, Iterator, List, Optional, Sequence, Tuple
@@ -221,7 +222,7 @@ class CsvChunks:
         if layout.time_kind == "samples":
             return int(cell) / self.sample_rate if self.sample_rate else None
         value = _time_value(cell)
-        if value is None:
+        if value is None or not math.isfinite(value[1]):
             raise InputError(f"{self.what}: row {row_no}: time {cell.strip()!r} is not a number of seconds or a date-time")
         return value[1] * layout.time_scale if value[0] == "seconds" else value[1]
 

@@ -113,7 +113,7 @@ def bus_tables(path: str) -> Dict[int, ControlTable]:
     Raises:
         InputError: unreadable file, no ``servos`` list, or an unknown model; naming the file.
     """
-    from dxlcli.ops.yamlfile import load_with_lines, read_text
+    from dxlcli.yamlfile import load_with_lines, read_text
 
     # the same bounded, tag-refusing reader as plans and dumps (JSON is YAML too)
     document, _ = load_with_lines(read_text(Path(path), "bus file"), path)

@@ -26,8 +26,8 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple
 
 from dxlcli.errors import InputError
-from dxlcli.ops.targets import MAX_ID, parse_baud
-from dxlcli.ops.yamlfile import Lines, line_of, load_with_lines, read_text
+from dxlcli.ops.targets import DYNAMIXEL_RATES, MAX_ID, parse_baud
+from dxlcli.yamlfile import Lines, line_of, load_with_lines, read_text
 from dxlcli.registry import ControlTable, Item, get_registry, parse_value
 
 TOP_KEYS = {"bus", "defaults", "servos", "new_servos"}
@@ -138,6 +138,8 @@ def parse_plan(text: str, name: str) -> Plan:
         bus = {}
     for key in sorted(set(bus) - BUS_KEYS, key=str):
         problems.add(("bus", key), f"unknown key {key!r} in bus; use port, baud, search")
+    if bus.get("port") is not None and not isinstance(bus.get("port"), str):
+        problems.add(("bus", "port"), f"port {bus.get('port')!r} must be text: a device path or URL")
     baud = _rate(bus.get("baud", 57600), problems, ("bus", "baud")) or 57600
     search_raw = bus.get("search", [57600])
     search: List[int] = []
@@ -146,7 +148,9 @@ def parse_plan(text: str, name: str) -> Plan:
     else:
         for i, value in enumerate(search_raw):
             rate = _rate(value, problems, ("bus", "search", i))
-            if rate and rate not in search:
+            if rate and rate not in DYNAMIXEL_RATES:
+                problems.add(("bus", "search", i), f"{rate} bps is not a rate any DYNAMIXEL has; use e.g. 57600 or 1M")
+            elif rate and rate not in search:
                 search.append(rate)
     defaults = data.get("defaults") or {}
     servos_raw = data.get("servos")
@@ -193,13 +197,22 @@ def parse_plan(text: str, name: str) -> Plan:
             problems.add(("new_servos",), "new_servos needs 'assign': a list of plan IDs, in the order the servos are connected")
         else:
             start = new.get("from") or {}
+            if not isinstance(start, dict):
+                problems.add(("new_servos", "from"), "from must be a mapping {id, baud}")
+                start = {}
             if isinstance(start, dict):
-                new_from["id"] = start.get("id", 1)
+                fresh_id = start.get("id", 1)
+                if not isinstance(fresh_id, int) or isinstance(fresh_id, bool) or not 0 <= fresh_id <= MAX_ID:
+                    problems.add(("new_servos", "from", "id"), f"id {fresh_id!r} must be a whole number 0..252")
+                    fresh_id = 1
+                new_from["id"] = fresh_id
                 new_from["baud"] = _rate(start.get("baud", 57600), problems, ("new_servos", "from", "baud")) or 57600
             taken: Dict[int, int] = {}
             for i, servo_id in enumerate(new["assign"]):
                 where = ("new_servos", "assign", i)
-                if servo_id not in seen:
+                if not isinstance(servo_id, int) or isinstance(servo_id, bool):
+                    problems.add(where, f"{servo_id!r} is not an ID; list the plan IDs, e.g. [1, 2, 3]")
+                elif servo_id not in seen:
                     problems.add(where, f"ID {servo_id} is not one of the plan's servos")
                 elif servo_id in taken:
                     problems.add(where, f"two new servos want ID {servo_id}")

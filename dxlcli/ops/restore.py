@@ -10,7 +10,7 @@ from dxlcli.ops.changes import torque_back_on, torque_off_if_on, write_verified
 from dxlcli.ops.dump import dump_servo
 from dxlcli.ops.identity import set_baud
 from dxlcli.ops.session import Session
-from dxlcli.ops.yamlfile import load_with_lines, read_text
+from dxlcli.yamlfile import load_with_lines, read_text
 from dxlcli.registry import from_bytes
 
 Note = Callable[[str], None]
@@ -32,9 +32,15 @@ def load_dump(path: Path) -> Dict[str, Any]:
     for index, servo in enumerate(data["servos"]):
         if not isinstance(servo, dict) or not isinstance(servo.get("id"), int) or not isinstance(servo.get("items"), dict):
             raise InputError(f"{path}: servos[{index}] needs 'id', 'model_number' and 'items'")
-        items = servo["items"]
-        if items and isinstance(next(iter(items.values())), dict):  # JSON dumps list full records
-            servo["items"] = {name: record.get("value") for name, record in items.items()}
+        # a JSON dump holds full records ({"value": ...}), a YAML dump plain values
+        plain = {}
+        for name, value in servo["items"].items():
+            if isinstance(value, dict):
+                value = value.get("value")
+            if value is not None and (not isinstance(value, int) or isinstance(value, bool)):
+                raise InputError(f"{path}: servos[{index}].items.{name}: {value!r} is not a whole number")
+            plain[str(name)] = value
+        servo["items"] = plain
     return data
 
 

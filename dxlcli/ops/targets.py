@@ -25,6 +25,8 @@ def parse_baud(text: str) -> int:
     Raises:
         InputError: not a rate.
     """
+    if len(str(text)) > 32:
+        raise InputError(f"baud rate {str(text)[:20]!r}... is too long to be a rate; use e.g. 57600, 1M or 4.5M")
     match = _RATE.match(str(text))
     if not match:
         raise InputError(f"baud rate {text!r} is not a number; use e.g. 57600, 1M or 4.5M")

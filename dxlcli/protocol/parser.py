@@ -212,6 +212,11 @@ class StreamParser:
                     for word in words[span >> 1](buf, i):
                         crc = wide[crc ^ word]
             if crc != buf[stop] | (buf[stop + 1] << 8):
+                if end == n and not final and buf.endswith(HEADER3):
+                    # FF FF FD ends the span: whether a header starts inside it (resume
+                    # there) depends on the next byte (FD would be stuffing): wait for it
+                    pos = scan = idx
+                    break
                 pos = scan = self._bad_crc(events, buf, idx, end, crc)
                 continue
             # stuffing: FF FF FD FD inside INST..PARAMS (found once per run of the buffer)

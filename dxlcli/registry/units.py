@@ -34,7 +34,9 @@ UNIT_ALIASES = {
     "ms": "ms",
     "s": "s",
 }
-_NUMBER_WITH_UNIT = re.compile(r"^\s*([-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\d\s].*)?\s*$")
+# one way to split every input (no nested or overlapping repeats): linear time, even on hostile text
+_NUMBER_WITH_UNIT = re.compile(r"^([-+]?(?:\d+(?:\.\d*)?|\.\d+)(?:[eE][-+]?\d+)?)\s*([^\d\s]\S*(?:\s+\S+)*)?$")
+MAX_VALUE_TEXT = 64
 
 
 def raw_limits(item: Item) -> Tuple[int, int]:
@@ -79,6 +81,8 @@ def parse_value(item: Item, text: str) -> int:
         InputError: not a number, wrong unit, or outside the item's range.
     """
     text = text.strip()
+    if len(text) > MAX_VALUE_TEXT:
+        raise InputError(f"{text[:20]!r}... is too long to be a value for {item.name}")
     try:
         if text.lower().startswith(("0x", "-0x")):
             value = int(text, 16)

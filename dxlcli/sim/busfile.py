@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.errors import InputError
-from dxlcli.registry import get_registry
+from dxlcli.registry import check_range, get_registry
 from dxlcli.sim.servo import SimServo
 from dxlcli.sim.world import Protocol1Device, SimBus
 
@@ -57,25 +57,48 @@ def build_servos(
             raise InputError(f"{at}: each servo needs 'id' and 'model'")
         unknown = set(entry) - {"id", "model", "baud", "firmware", "values", "ignore_writes"}
         if unknown:
-            raise InputError(f"{at}: unknown key(s) {sorted(unknown)}; use id, model, baud, firmware, values, ignore_writes")
+            names = sorted(str(key) for key in unknown)
+            raise InputError(f"{at}: unknown key(s) {names}; use id, model, baud, firmware, values, ignore_writes")
         try:
             table = registry.model(str(entry["model"]))
         except InputError as error:
             raise InputError(f"{at}: {error}") from None
         servo_id = entry["id"]
-        if not isinstance(servo_id, int) or not 0 <= servo_id <= 252:
+        if not _whole(servo_id) or not 0 <= servo_id <= 252:
             raise InputError(f"{at}: id {servo_id!r} must be 0..252")
-        baud = entry.get("baud", 57600)
+        baud, firmware = entry.get("baud", 57600), entry.get("firmware", 48)
+        if not _whole(baud):
+            raise InputError(f"{at}: baud {baud!r} must be a whole number of bps")
+        if not _whole(firmware) or not 0 <= firmware <= 255:
+            raise InputError(f"{at}: firmware {firmware!r} must be a whole number 0..255")
         values = entry.get("values") or {}
         if not isinstance(values, dict):
             raise InputError(f"{at}: values must be a mapping of item name to number")
+        items = {}
+        for key, value in values.items():
+            item = table.find(key) if isinstance(key, str) else None
+            if item is None:
+                raise InputError(f"{at}: values: no item {key!r} on {table.model}" + (table.suggest(key) if isinstance(key, str) else ""))
+            if item in (table.role("id"), table.role("baud")):
+                raise InputError(f"{at}: values: set {item.name} with the servo's 'id' and 'baud' keys")
+            if not _whole(value):
+                raise InputError(f"{at}: values: {item.name} = {value!r} must be a whole number")
+            try:
+                check_range(item, value)
+            except InputError as error:
+                raise InputError(f"{at}: values: {error}") from None
+            items[item.name] = value
         try:
-            servo = SimServo(table, servo_id, int(baud), int(entry.get("firmware", 48)), values, bool(entry.get("ignore_writes", False)))
-        except (InputError, ValueError, TypeError) as error:
+            servo = SimServo(table, servo_id, baud, firmware, items, bool(entry.get("ignore_writes", False)))
+        except (InputError, ValueError, TypeError, OverflowError) as error:
             raise InputError(f"{at}: {error}") from None
         servos.append(servo)
-        ram.append({k: v for k, v in values.items() if not table.item(k).eeprom})
+        ram.append({k: v for k, v in items.items() if not table.item(k).eeprom})
     return servos, ram
+
+
+def _whole(value: Any) -> bool:
+    return isinstance(value, int) and not isinstance(value, bool)
 
 
 def load_bus_file(path: Path, *, name: Optional[str] = None) -> SimBus:
@@ -84,21 +107,14 @@ def load_bus_file(path: Path, *, name: Optional[str] = None) -> SimBus:
     Raises:
         InputError: missing, too large, not YAML, or bad entries; the message names the file.
     """
-    import yaml
+    from dxlcli.yamlfile import load_with_lines, read_text
 
     path = Path(path)
     shown = name or str(path)
-    try:
-        size = path.stat().st_size
-        if size > MAX_BUS_FILE_BYTES:
-            raise InputError(f"bus file {shown}: {size} bytes is more than the {MAX_BUS_FILE_BYTES} allowed")
-        doc = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except FileNotFoundError:
-        raise InputError(f"bus file {shown} does not exist; create one with 'dxl sim init {shown}'") from None
-    except OSError as error:
-        raise InputError(f"bus file {shown}: {error.strerror}") from None
-    except yaml.YAMLError as error:
-        raise InputError(f"bus file {shown}: not valid YAML: {str(error).splitlines()[0]}") from None
+    if not path.exists():
+        raise InputError(f"bus file {shown} does not exist; create one with 'dxl sim init {shown}'")
+    # the bounded, tag-refusing reader of plans and dumps: a bus file is data from a user too
+    doc, _ = load_with_lines(read_text(path, "bus file"), f"bus file {shown}")
     if not isinstance(doc, dict) or not isinstance(doc.get("servos"), list):
         raise InputError(f"bus file {shown}: expected a mapping with a 'servos' list")
     servos, ram = build_servos(doc["servos"], f"bus file {shown}")
