@@ -274,11 +274,11 @@ def test_alias_bomb_is_refused_quickly(tmp_path, kind):
     assert done.stdout.startswith("InputError"), done.stderr[-500:]
 
 
-def test_bus_file_loader_does_not_expand_aliases(tmp_path):
-    """safe_load shares aliased nodes, and the bus file's checks stop at the first bad servo."""
+def test_bus_file_loader_refuses_an_alias_bomb(tmp_path):
+    """Bus files go through the same bounded reader as plans and dumps."""
     bomb = tmp_path / "bomb.yaml"
     bomb.write_text(ALIAS_BOMB)
-    with pytest.raises(InputError, match=r"servos\[0\]"):
+    with pytest.raises(InputError, match=r"more than 100000 values \(anchors and aliases repeated\?\)"):
         _load_bus(bomb)
 
 
