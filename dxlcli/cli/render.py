@@ -356,7 +356,7 @@ class EntryWriter:
         self.mode = mode  # text | json | jsonl
         self.flush = flush
         self.count = 0
-        self.out = click.get_text_stream("stdout")
+        self.out = sys.stdout  # the stream of this run (a test runner swaps it)
         self._dumps = json.JSONEncoder(separators=(",", ":")).encode
         self._pretty = json.JSONEncoder(indent=2).encode
 
