@@ -262,10 +262,12 @@ class Bus:
         got: Dict[int, StatusPacket] = {}
         corrupt: List[BadFrame] = []
         attempts = (self.retries if retries is None else retries) + 1
-        for _ in range(attempts):
+        starts: List[float] = []
+        for attempt in range(attempts):
             missing = [i for i in expected if i not in got]
             reply_bytes = sum(STATUS_OVERHEAD + reply_lengths[i] for i in missing)
-            deadline = time.monotonic() + self.window(len(wire), reply_bytes, len(missing))
+            starts.append(time.monotonic())
+            deadline = starts[-1] + self.window(len(wire), reply_bytes, len(missing))
             self._write(wire)
 
             def accept(status: StatusPacket) -> None:
@@ -278,23 +280,43 @@ class Bus:
 
             corrupt += self._collect(accept, lambda: len(got) == len(expected), deadline, owed=lambda: len(expected) - len(got))
             if all(i in got for i in expected):
+                if attempt:
+                    self._settle(starts)
                 return {i: got[i] for i in expected}
         missing = [i for i in expected if i not in got]
         raise self._failure(packet, missing, corrupt, wire)
+
+    def _settle(self, starts: List[float]) -> None:
+        """After a retry, the reply taken may be the late answer to the first attempt, with
+        the later attempts' answers still on their way, as late. Wait until they would all
+        have come and drop them, so none can pass for the reply to the next request
+        (Protocol 2.0 has no sequence numbers)."""
+        lateness = time.monotonic() - starts[0]  # at worst, what we got answered the first attempt
+        remaining = starts[-1] + lateness + MARGIN_S - time.monotonic()
+        if remaining > 0:
+            time.sleep(remaining)
+        try:
+            self.port.reset_input_buffer()
+        except Exception as error:
+            raise PortError(f"port {self.url} failed: {error}; is the adapter still plugged in?") from error
 
     def _exchange_one(self, packet: InstructionPacket, wire: bytes, servo_id: int, data_length: int, retries: Optional[int]) -> StatusPacket:
         """``exchange`` for one ID: the same windows, retries and errors, less work per reply."""
         corrupt: List[BadFrame] = []
         attempts = (self.retries if retries is None else retries) + 1
         window = self.window(len(wire), STATUS_OVERHEAD + data_length, 1)
-        for _ in range(attempts):
-            deadline = _monotonic() + window
+        starts: List[float] = []
+        for attempt in range(attempts):
+            starts.append(_monotonic())
+            deadline = starts[-1] + window
             self._write(wire)
             raw = self._read_reply(servo_id, deadline)
             status = self._clean_status(raw, servo_id, data_length)
             if status is None:
                 status = self._parse_reply(raw, servo_id, data_length, deadline, corrupt)
             if status is not None:
+                if attempt:
+                    self._settle(starts)
                 return status
         raise self._failure(packet, [servo_id], corrupt, wire)
 

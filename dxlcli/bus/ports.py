@@ -262,9 +262,8 @@ def adapter_latency_s(url: str, port: Any = None) -> float:
         return measured / 1000.0
     if url.startswith(("socket://", "rfc2217://")):
         return 0.030
-    if url.startswith(("/dev/pts/", "/dev/pty")) or (url.startswith("/dev/") and "tty" not in os.path.basename(url)):
-        return 0.0
-    if url.startswith("/dev/") and os.path.realpath(url).startswith("/dev/pts/"):
+    device = os.path.realpath(url) if "://" not in url else url  # a link (--link /tmp/ttyDXL) names its target
+    if device.startswith(("/dev/pts/", "/dev/pty")) or (device.startswith("/dev/") and "tty" not in os.path.basename(device)):
         return 0.0
     return FTDI_DEFAULT_LATENCY_MS / 1000.0
 

@@ -129,11 +129,10 @@ class ControlTable:
 
     def role(self, role: str) -> Optional[Item]:
         """The item playing ``role`` (see ROLES) in this family's spelling, or None."""
-        for name in ROLES[role]:
-            item = self.find(name)
-            if item is not None:
-                return item
-        return None
+        cache = self.__dict__.setdefault("_roles", {})
+        if role not in cache:
+            cache[role] = next((self.find(name) for name in ROLES[role] if self.find(name) is not None), None)
+        return cache[role]
 
     def at(self, address: int) -> Optional[Item]:
         """The item that starts at ``address``, or None."""

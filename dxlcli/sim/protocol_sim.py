@@ -169,8 +169,10 @@ class Serial(SerialBase):
         if not self.is_open:
             raise PortNotOpenError()
         with self._lock:
+            # what has arrived is dropped; a reply still on the wire (wire timing) cannot be,
+            # as on a real adapter: it arrives later and the host must not mistake it
+            self._collect_due()
             self._rx.clear()
-            self._scheduled.clear()
 
     def reset_output_buffer(self) -> None:
         if not self.is_open:

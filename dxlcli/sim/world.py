@@ -41,6 +41,9 @@ STAGGER_MODELS = ("back-to-back", "slot", "3ms")
 STAGGER_3MS_S = 0.003
 PING_REPLY_BYTES = 14
 FAST_READS = (Instruction.FAST_SYNC_READ, Instruction.FAST_BULK_READ)
+EEPROM_CHANGERS = frozenset(
+    (Instruction.WRITE, Instruction.ACTION, Instruction.FACTORY_RESET, Instruction.SYNC_WRITE, Instruction.BULK_WRITE)
+)
 
 @dataclass
 class Faults:
@@ -131,8 +134,13 @@ class SimBus:
         faults = faults or Faults()
         out: List[Tuple[float, bytes]] = []
         with self.lock:
-            before = self._eeprom_snapshot() if self.path is not None else None
-            for event in self._parser.feed(data):
+            events = self._parser.feed(data)
+            # EEPROM is compared before and after only when an instruction can change it
+            changing = self.path is not None and any(
+                isinstance(e, Frame) and not isinstance(e.packet, StatusPacket) and e.packet.instruction in EEPROM_CHANGERS for e in events
+            )
+            before = self._eeprom_snapshot() if changing else None
+            for event in events:
                 out += self._dispatch(event, baud, faults, stagger)
             if self.protocol1:
                 out += self._protocol1_replies(data, baud)
