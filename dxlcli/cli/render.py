@@ -147,14 +147,11 @@ class ScanStream:
         line = f"ID {found.servo_id:>3}  {found.model or '?':<18} model {found.model_number:<5}  firmware {found.firmware:<3}  {_baud_text(found.baud):<10}  {found.port}"
         if found.alert:
             line += "  ALERT"
-        if self.progress is not None:
-            self.progress.console.print(line, highlight=False, markup=False, soft_wrap=True, style=None)
-            # results belong on stdout, the bar on stderr
-        click.echo(line) if self.progress is None else _stdout_echo(line)
-
-
-def _stdout_echo(line: str) -> None:
-    click.echo(line)
+        if self.progress is not None and sys.stdout.isatty():
+            # stdout and the bar share the terminal: print above the bar, once
+            self.progress.console.print(line, highlight=False, markup=False, soft_wrap=True)
+            return
+        click.echo(line)  # results on stdout (a file or pipe while the bar runs on stderr)
 
 
 def _stderr_console() -> Any:
