@@ -11,10 +11,10 @@ how to get it back.
 
 from __future__ import annotations
 
-from typing import Any, Callable, Dict, List, Optional, Sequence
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.bus import PingReply
-from dxlcli.errors import InputError, NoReplyError, VerifyError
+from dxlcli.errors import BadReplyError, CommunicationError, InputError, NoReplyError, VerifyError
 from dxlcli.ops.changes import torque_back_on, torque_off_if_on
 from dxlcli.ops.scan import broadcast_window
 from dxlcli.ops.session import Session
@@ -23,6 +23,38 @@ from dxlcli.protocol import builders
 
 Note = Callable[[str], None]
 ADAPTER_SAFE_MAX = 4_500_000  # above this many USB adapters cannot follow (U2D2 tops out at 6 Mbps)
+
+
+CONFIRM_TRIES = 8  # pings to find a servo after a change: a reply lost to noise must not lose the servo
+
+
+def _locate_id(session: Session, candidates: Sequence[int]) -> "Tuple[Optional[int], Optional[PingReply], Dict[int, int]]":
+    """Ping each candidate ID in turn, up to CONFIRM_TRIES rounds; (ID that answered, its reply, corrupt answers per ID)."""
+    corrupt = {candidate: 0 for candidate in candidates}
+    for _ in range(CONFIRM_TRIES):
+        for candidate in candidates:
+            try:
+                reply = session.bus.probe(candidate, retries=0)
+            except CommunicationError:
+                corrupt[candidate] += 1
+                continue
+            if reply is not None:
+                return candidate, reply, corrupt
+    return None, None, corrupt
+
+
+def _answers_at(session: Session, servo_id: int, tries: int = CONFIRM_TRIES) -> "Tuple[Optional[PingReply], int]":
+    """Ping ``servo_id`` at the current rate until it answers cleanly; (reply or None, corrupt answers)."""
+    corrupt = 0
+    for _ in range(tries):
+        try:
+            reply = session.bus.probe(servo_id, retries=0)
+        except CommunicationError:
+            corrupt += 1
+            continue
+        if reply is not None:
+            return reply, corrupt
+    return None, corrupt
 
 
 def taken_ids(session: Session) -> Dict[int, PingReply]:
@@ -73,13 +105,21 @@ def set_id(session: Session, old: int, new: Optional[int], *, assign_next: bool 
         from dxlcli.bus import raise_for_status
 
         raise_for_status(status, builders.write(old, id_item.address, bytes((new,))))
-    # the reply may be lost: find out where the servo is, instead of sending again
-    reply = bus.probe(new, retries=2)
+    # the reply may be lost or garbled: find out where the servo is, instead of sending again
     session.forget(old)
-    if reply is None:
-        still = bus.probe(old, retries=1)
-        if still is not None:
-            raise VerifyError(f"ID {old} did not take ID {new}: it still answers as {old} and {new} is silent; nothing changed, retry")
+    where, reply, corrupt = _locate_id(session, [new, old])
+    if where == old:
+        raise VerifyError(f"ID {old} did not take ID {new}: it still answers as {old} and {new} is silent; nothing changed, retry")
+    if where is None:
+        answered_new = status is not None and status.servo_id == new
+        if answered_new or corrupt[new] > corrupt[old]:
+            why = "it answered the change as ID {new}".format(new=new) if answered_new else f"replies from ID {new} arrive corrupt"
+            raise BadReplyError(
+                f"after writing ID {new} to ID {old}: {why} and ID {old} is silent, so it is now ID {new}, but no clean "
+                f"reply confirms it; check wiring and noise, then 'dxl ping {new}'"
+            )
+        if corrupt[old]:
+            raise BadReplyError(f"ID {old} did not confirm the change: it still answers as {old} (corrupt replies), {new} is silent; retry")
         raise NoReplyError(
             f"after writing ID {new} to ID {old}, neither {old} nor {new} answers at {bus.baud} bps on {bus.url}; "
             "run 'dxl scan' to find it (it keeps its model and baud rate)"
@@ -121,10 +161,12 @@ def check_rate(session: Session, servo_ids: Sequence[int], rate: int) -> None:
 
 
 def _find_at_rates(session: Session, servo_id: int, rates: Sequence[int]) -> Optional[int]:
+    """The first of ``rates`` where ``servo_id`` answers (or garbles an answer: it is there)."""
     bus = session.bus
     for rate in rates:
         bus.set_baud(rate)
-        if bus.probe(servo_id, retries=1) is not None:
+        reply, corrupt = _answers_at(session, servo_id, tries=2)
+        if reply is not None or corrupt:
             return rate
     return None
 
@@ -155,12 +197,16 @@ def set_baud(session: Session, servo_ids: Sequence[int], rate: int, *, note: Not
     bus.set_baud(rate)
     results = []
     for servo_id, table, code, model_number in plan:
-        reply = bus.probe(servo_id, retries=2)
-        where = rate
+        reply, corrupt = _answers_at(session, servo_id)
+        if reply is None and corrupt:
+            raise BadReplyError(
+                f"ID {servo_id} now answers at {format_baud(rate)} (--baud {rate}), but its replies arrive corrupt; "
+                "check wiring and termination, or try a lower rate"
+            )
         if reply is None:
             others = [r for r in sorted(table.baud_rates.values()) if r != rate]
             others.sort(key=lambda r: (r != old_rate, r))  # the old rate first: the write may not have taken
-            where = _find_at_rates(session, servo_id, others)
+            where = _find_at_rates(session, servo_id, others + [rate])  # and the new one once more, last
             bus.set_baud(rate)
             if where is None:
                 raise NoReplyError(
@@ -169,7 +215,10 @@ def set_baud(session: Session, servo_ids: Sequence[int], rate: int, *, note: Not
                 )
             if where == old_rate:
                 raise VerifyError(f"ID {servo_id} ignored the change: it still answers at {format_baud(old_rate)}; retry")
-            raise VerifyError(f"ID {servo_id} went to {format_baud(where)}, not {format_baud(rate)}: use --baud {where} to reach it")
+            if where == rate:
+                reply, _ = _answers_at(session, servo_id)
+            if reply is None:
+                raise VerifyError(f"ID {servo_id} went to {format_baud(where)}, not {format_baud(rate)}: use --baud {where} to reach it")
         if reply.model_number != model_number:
             raise VerifyError(f"at {format_baud(rate)} ID {servo_id} answers as model {reply.model_number}, not {model_number}: another servo shares the ID")
         if torque[servo_id]:

@@ -120,8 +120,15 @@ def scan_bus(
             report.garbage_bytes += sum(len(b.raw) for b in answer.bad)
             report.duplicates += [i for i in answer.duplicates if i not in report.duplicates]
             new = {i: r for i, r in answer.replies.items() if i in wanted and i not in seen}
+            if attempt and new:
+                report.unsure = True  # a reply went missing in an earlier round: the line loses replies
             seen.update(new)
-            if not answer.bad or set(seen) >= wanted:
+            if set(seen) >= wanted:
+                break
+            # Another round when garbage hid a reply, and once at any rate where servos answer:
+            # a reply lost without a trace (no garbage) would otherwise leave a servo unseen.
+            confirm = attempt == 0 and bool(seen) and mode != "fast"
+            if not answer.bad and not confirm:
                 break
         if mode == "thorough":
             for servo_id in ids:
