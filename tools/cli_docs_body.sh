@@ -65,8 +65,10 @@ One broadcast ping per baud rate (every servo answers in turn), all X-series
 rates (57600 first, then 1M, 115200, 2M, 3M, 4M, 4.5M, 9600) and IDs 0..252
 by default. Each rate is listened to long enough for the slowest reply
 spacing firmware is known to use (see [performance.md](performance.md)); the
-window ends early once every ID asked for has answered. Results stream as
-they come; a progress bar runs on stderr on a terminal.
+window ends early once every ID asked for has answered. At a rate where
+servos answered it listens one more round, so a reply lost on the line does
+not hide a servo (`--retries 0`: one round only). Results stream as they
+come; a progress bar runs on stderr on a terminal.
 
 Options: `--baud 57600,1M` or `all`, `--ids 1-20,30`, `--fast` (stop
 listening as soon as the line goes quiet: assumes replies back to back),
