@@ -1,0 +1,60 @@
+"""StreamParser and split_fast_reply on generated wire bytes: never raise, lose or invent a byte.
+
+The contract is ``contracts.check_parser``: parsed whole and in chunks, every
+byte lands in exactly one event, in order; every Frame passed its CRC; the
+chunking does not change the events. The million-input run is bench/fuzz.py.
+"""
+
+from __future__ import annotations
+
+import random
+
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+from dxlcli.protocol import builders, encode_instruction, encode_status
+from dxlcli.protocol.parser import DEFAULT_MAX_LENGTH
+from tests.fuzz import contracts, generators
+from tests.fuzz.helpers import assert_holds
+
+SEEDS = st.integers(0, 2**32)  # the seed is the whole example: the generator rebuilds it from Random(seed)
+FUZZ = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+MAX_LENGTHS = st.sampled_from([DEFAULT_MAX_LENGTH, 4096, 64, 10, 4, 3])
+CUTS = st.lists(st.integers(0, 700), max_size=6)
+
+
+@FUZZ
+@given(st.binary(max_size=700), CUTS, MAX_LENGTHS)
+def test_random_bytes(data, cuts, max_length):
+    assert_holds("parser", contracts.check_parser, data, cuts, max_length)
+
+
+@FUZZ
+@given(st.lists(st.one_of(st.sampled_from(generators.SPRINKLES), st.binary(max_size=24)), max_size=16).map(b"".join), CUTS, MAX_LENGTHS)
+def test_headers_sprinkled(data, cuts, max_length):
+    assert_holds("parser", contracts.check_parser, data, cuts, max_length)
+
+
+@FUZZ
+@given(SEEDS)
+def test_valid_packets_mutated(seed):
+    assert_holds("parser", contracts.check_parser, *generators.parser_input(random.Random(seed)))
+
+
+@settings(max_examples=100, deadline=None)
+@given(st.integers(0, 252), st.binary(max_size=40), st.integers(0, 255))
+def test_every_chunking_of_a_clean_stream(servo_id, params, error):
+    stream = encode_instruction(builders.read(servo_id, 132, 4)) + encode_status(builders.status(servo_id, error, params))
+    assert_holds("parser", contracts.check_parser, stream, list(range(len(stream))), DEFAULT_MAX_LENGTH)
+
+
+@FUZZ
+@given(st.binary(max_size=300), st.none() | st.lists(st.integers(0, 8), max_size=6))
+def test_fast_split_random(data, lengths):
+    assert_holds("fast_split", contracts.check_fast_split, data, lengths)
+
+
+@FUZZ
+@given(SEEDS)
+def test_fast_split_mutated(seed):
+    assert_holds("fast_split", contracts.check_fast_split, *generators.fast_split_input(random.Random(seed)))
