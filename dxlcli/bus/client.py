@@ -461,6 +461,15 @@ class Bus:
             received += chunk
 
     def _failure(self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes) -> Exception:
+        if corrupt:
+            # bytes came and were bad: a servo is answering, and the last attempt's reply (or a
+            # slow earlier one) may still be on its way; wait one window and drop it, so it cannot
+            # pass for the reply to the next request. Pure silence costs nothing more.
+            time.sleep(self.window(len(wire), sum(STATUS_OVERHEAD for _ in missing), len(missing)))
+            try:
+                self.port.reset_input_buffer()
+            except Exception as error:
+                raise PortError(f"port {self.url} failed: {error}; is the adapter still plugged in?") from error
         ids = ", ".join(str(i) for i in missing)
         who = f"ID {ids}" if len(missing) == 1 else f"IDs {ids}"
         window_ms = self.window(len(wire), STATUS_OVERHEAD) * 1000
