@@ -56,13 +56,8 @@ def scan(ports: Tuple[str, ...], bauds: str, ids: List[int], mode: Optional[str]
     if settings.json:
         render.emit_json([f.to_json() for f in found])
     for result in results:
-        unsure = [r for r in result.rates if r.unsure]
-        for report in unsure:
-            dup = f" (ID {', '.join(map(str, report.duplicates))} answered twice)" if report.duplicates else ""
-            settings.note(
-                f"warning: at {format_baud(report.baud)} on {result.port}, {report.garbage_bytes} bytes formed no packet{dup}: "
-                "two servos may share an ID, or noise hid a reply; rerun with --thorough or 'dxl doctor'"
-            )
+        for note in scan_notes(result):
+            settings.note(note)
     if not found:
         tried = ", ".join(format_baud(r) for r in rates)
         raise NoReplyError(
@@ -72,3 +67,36 @@ def scan(ports: Tuple[str, ...], bauds: str, ids: List[int], mode: Optional[str]
         )
     if not settings.json:
         render.scan_summary(found, results)
+
+
+def scan_notes(result) -> list:
+    """Warnings a scan result calls for, one line each: what was seen, and what to do."""
+    from dxlcli.ops.targets import format_baud
+
+    notes = []
+    if result.rescanned:
+        failed = sum(r.probes_failed for r in result.rates)
+        tested = sum(r.probes for r in result.rates)
+        late = [i for r in result.rates for i in r.found_late]
+        signs = []
+        if failed:
+            signs.append(f"{failed} of {tested} test pings got no clean reply")
+        if late:
+            signs.append(f"ID {', '.join(map(str, sorted(set(late))))} answered only when asked again")
+        if any(r.garbage_bytes or r.duplicates for r in result.rates):
+            signs.append("bytes formed no packet")
+        notes.append(f"warning: the line on {result.port} loses replies ({'; '.join(signs)}); every rate was asked again. "
+                     "Check cables, termination and the supply")
+    for report in result.rates:
+        if not report.unsure:
+            continue
+        if report.garbage_bytes or report.duplicates:
+            dup = f" (ID {', '.join(map(str, report.duplicates))} answered twice)" if report.duplicates else ""
+            notes.append(
+                f"warning: at {format_baud(report.baud)} on {result.port}, {report.garbage_bytes} bytes formed no packet{dup}: "
+                "two servos may share an ID, or noise hid a reply; rerun with --thorough or 'dxl doctor'"
+            )
+        else:
+            notes.append(f"warning: at {format_baud(report.baud)} on {result.port}, servos were still appearing in the last "
+                         "round: more may hide; rerun with --retries 5")
+    return notes

@@ -87,11 +87,16 @@ class _Problems:
 
 
 def _rate(value: Any, problems: _Problems, path: Tuple[Any, ...]) -> Optional[int]:
+    """A rate some DYNAMIXEL has, or None with the problem recorded."""
     try:
-        return parse_baud(str(value))
+        rate = parse_baud(str(value))
     except InputError as error:
         problems.add(path, str(error))
         return None
+    if rate not in DYNAMIXEL_RATES:
+        problems.add(path, f"{rate} bps is not a rate any DYNAMIXEL has; use e.g. 57600 or 1M")
+        return None
+    return rate
 
 
 def _items(raw: Any, table: ControlTable, problems: _Problems, path: Tuple[Any, ...], lines: Lines) -> List[PlannedItem]:
@@ -148,9 +153,7 @@ def parse_plan(text: str, name: str) -> Plan:
     else:
         for i, value in enumerate(search_raw):
             rate = _rate(value, problems, ("bus", "search", i))
-            if rate and rate not in DYNAMIXEL_RATES:
-                problems.add(("bus", "search", i), f"{rate} bps is not a rate any DYNAMIXEL has; use e.g. 57600 or 1M")
-            elif rate and rate not in search:
+            if rate and rate not in search:
                 search.append(rate)
     defaults = data.get("defaults") or {}
     servos_raw = data.get("servos")

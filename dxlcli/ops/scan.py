@@ -5,14 +5,22 @@ enough for the slowest reply spacing firmware is known to use; the window
 ends early once every ID asked for has answered. ``fast`` assumes replies
 come back to back and stops when the line goes quiet. ``thorough`` also pings
 every remaining ID one by one, which finds servos a collision hid.
+
+A reply lost without a trace (the servo never heard the ping) looks exactly
+like an empty rate, so with retries (``rounds`` > 1) the scan tests the line:
+at every rate where servos answered it pings them one by one a few dozen
+times (cheap: no window to wait out). Any sign of loss there, garbage, or a
+servo answering twice sends the scan round every rate again until a round
+finds nothing new; a rate still finding new servos in its last round is
+reported unsure.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Callable, List, Optional, Sequence
+from typing import Callable, Dict, List, Optional, Sequence
 
-from dxlcli.bus import Bus, BroadcastResult, wire_time
+from dxlcli.bus import Bus, BroadcastResult, PingReply, wire_time
 from dxlcli.errors import CommunicationError
 from dxlcli.ops.session import Session
 from dxlcli.registry import get_registry
@@ -21,6 +29,9 @@ PING_REPLY_BYTES = 14
 MAX_RETURN_DELAY_S = 254 * 2e-6  # Return Delay Time at its maximum (X series: 2 us a unit)
 ROBOTIS_SLOT_S = 0.003  # the per-ID budget ROBOTIS' SDK allows a broadcast-ping reply
 MARGIN_S = 0.003
+PROBES_MIN = 32  # unicast pings that test the line at a rate where servos answered
+PROBES_MAX = 128
+PROBE_SHARE = 0.1  # ... or more where they are cheap: up to a tenth of that rate's broadcast window
 
 
 @dataclass
@@ -52,6 +63,15 @@ class RateReport:
     garbage_bytes: int = 0  # bytes that formed no packet: collisions, or devices at another rate
     duplicates: List[int] = field(default_factory=list)
     unsure: bool = False
+    rounds: int = 0  # broadcast pings sent at this rate
+    probes: int = 0  # unicast pings that tested the line
+    probes_failed: int = 0
+    found_late: List[int] = field(default_factory=list)  # IDs missing from the first round: replies were lost
+
+    @property
+    def lossy(self) -> bool:
+        """Evidence at this rate that the line loses or garbles replies."""
+        return bool(self.probes_failed or self.garbage_bytes or self.duplicates or self.found_late)
 
 
 @dataclass
@@ -59,10 +79,15 @@ class ScanResult:
     port: str
     found: List[Found] = field(default_factory=list)
     rates: List[RateReport] = field(default_factory=list)
+    rescanned: bool = False  # the line showed loss, so every rate was asked again
 
     @property
     def unsure(self) -> bool:
         return any(r.unsure for r in self.rates)
+
+    @property
+    def lossy(self) -> bool:
+        return any(r.lossy for r in self.rates)
 
 
 def broadcast_window(max_id: int, baud: int, latency_s: float) -> float:
@@ -80,6 +105,13 @@ def broadcast_window(max_id: int, baud: int, latency_s: float) -> float:
 def quiet_gap(baud: int, latency_s: float) -> float:
     """--fast: how long the line must stay quiet before no more replies are expected."""
     return wire_time(PING_REPLY_BYTES, baud) + MAX_RETURN_DELAY_S + latency_s + MARGIN_S
+
+
+def probe_count(baud: int, latency_s: float, max_id: int = 252) -> int:
+    """How many unicast pings test the line at a rate where servos answered."""
+    round_trip = wire_time(10 + PING_REPLY_BYTES, baud) + MAX_RETURN_DELAY_S + latency_s
+    affordable = int(PROBE_SHARE * broadcast_window(max_id, baud, latency_s) / round_trip)
+    return max(PROBES_MIN, min(PROBES_MAX, affordable))
 
 
 def _broadcast(bus: Bus, ids: Sequence[int], fast: bool) -> BroadcastResult:
@@ -103,57 +135,111 @@ def scan_bus(
 
     ``mode``: "default" (broadcast, window for the slowest spacing), "fast"
     (broadcast, stop when quiet) or "thorough" (then unicast every other ID).
-    ``rounds``: extra broadcasts at a rate where garbage suggests a hidden reply.
+    ``rounds``: broadcasts allowed per rate (1 + retries). Above 1, garbage
+    asks again at once, the line is tested where servos answered, and any
+    loss seen asks every rate again (see the module's docstring).
     """
     session = Session(bus)
     registry = get_registry()
     result = ScanResult(port=str(bus.url))
     wanted = set(ids)
+    seen_at: Dict[int, Dict[int, PingReply]] = {}
+    reports: Dict[int, RateReport] = {}
     for rate in rates:
         if on_rate:
             on_rate(rate)
         bus.set_baud(rate)
-        report = RateReport(rate)
-        seen: dict = {}
-        for attempt in range(max(1, rounds)):
-            answer = _broadcast(bus, ids, fast=(mode == "fast"))
-            report.garbage_bytes += sum(len(b.raw) for b in answer.bad)
-            report.duplicates += [i for i in answer.duplicates if i not in report.duplicates]
-            new = {i: r for i, r in answer.replies.items() if i in wanted and i not in seen}
-            if attempt and new:
-                report.unsure = True  # a reply went missing in an earlier round: the line loses replies
-            seen.update(new)
-            if set(seen) >= wanted:
-                break
-            # Another round when garbage hid a reply, and once at any rate where servos answer:
-            # a reply lost without a trace (no garbage) would otherwise leave a servo unseen.
-            confirm = attempt == 0 and bool(seen) and mode != "fast"
-            if not answer.bad and not confirm:
-                break
+        report = reports[rate] = RateReport(rate)
+        seen = seen_at[rate] = {}
+        _rounds(bus, report, seen, ids, mode, rounds, until_quiet=False)
         if mode == "thorough":
-            for servo_id in ids:
-                if servo_id in seen:
-                    continue
-                try:
-                    reply = bus.probe(servo_id, retries=0)
-                except CommunicationError:
-                    report.unsure = True  # bytes came back, but no clean reply: likely two servos on one ID
-                    report.duplicates.append(servo_id)
-                    continue
-                if reply is not None:
-                    seen[servo_id] = reply
-                    if servo_id not in answer.replies:
-                        report.unsure = True  # answered alone but hidden in the broadcast: a collision
-        if report.garbage_bytes or report.duplicates:
-            report.unsure = True
-        for servo_id in sorted(seen):
-            reply = seen[servo_id]
-            table = registry.by_number(reply.model_number)
-            found = Found(servo_id, table.model if table else None, reply.model_number, reply.firmware, rate, str(bus.url), bool(reply.error & 0x80))
-            session.remember(reply)
-            result.found.append(found)
-            report.found.append(servo_id)
-            if on_found:
-                on_found(found)
-        result.rates.append(report)
+            _unicast_sweep(bus, report, seen, ids)
+        if rounds > 1 and seen and mode != "fast" and not report.lossy:
+            _test_line(bus, report, seen, max(ids))
+        _emit(report, seen, result, session, registry, bus, on_found)
+    if rounds > 1 and mode != "fast" and any(r.lossy for r in reports.values()):
+        result.rescanned = True
+        for rate in rates:
+            bus.set_baud(rate)
+            report, seen = reports[rate], seen_at[rate]
+            before = set(seen)
+            _rounds(bus, report, seen, ids, mode, rounds - 1, until_quiet=True)
+            report.found_late += [i for i in sorted(set(seen) - before) if i not in report.found_late]
+            _emit(report, {i: seen[i] for i in sorted(set(seen) - before)}, result, session, registry, bus, on_found)
+    for rate in rates:
+        if reports[rate].garbage_bytes or reports[rate].duplicates:
+            reports[rate].unsure = True
+        result.rates.append(reports[rate])
     return result
+
+
+def _rounds(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Sequence[int], mode: str, budget: int, *, until_quiet: bool) -> None:
+    """Broadcast up to ``budget`` times at the current rate; stop when nothing more is to be learnt.
+
+    First pass (``until_quiet`` False): ask again only when garbage hid a reply.
+    Rescan (True): ask until one round brings no new servo; a last round that
+    still did is unsure.
+    """
+    wanted = set(ids)
+    for attempt in range(max(1, budget)):
+        answer = _broadcast(bus, ids, fast=(mode == "fast"))
+        report.rounds += 1
+        report.garbage_bytes += sum(len(b.raw) for b in answer.bad)
+        report.duplicates += [i for i in answer.duplicates if i not in report.duplicates]
+        new = {i: r for i, r in answer.replies.items() if i in wanted and i not in seen}
+        if report.rounds > 1 and new:
+            report.found_late += [i for i in sorted(new) if i not in report.found_late]
+        seen.update(new)
+        if set(seen) >= wanted:
+            return
+        if until_quiet:
+            if not new and not answer.bad:
+                return
+            if attempt == budget - 1:
+                report.unsure = True  # the last round still found servos (or garbage): more may hide
+        elif not answer.bad:
+            return
+
+
+def _test_line(bus: Bus, report: RateReport, seen: Dict[int, PingReply], max_id: int) -> None:
+    """Ping the servos found here one by one; stop at the first failure (that is the evidence)."""
+    order = sorted(seen)
+    for n in range(probe_count(bus.baud, bus.latency_s, max_id)):
+        report.probes += 1
+        try:
+            reply = bus.probe(order[n % len(order)], retries=0)
+        except CommunicationError:
+            reply = None
+        if reply is None:
+            report.probes_failed += 1
+            return
+
+
+def _unicast_sweep(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Sequence[int]) -> None:
+    """--thorough: ping every ID the broadcast did not hear."""
+    heard = set(seen)
+    for servo_id in ids:
+        if servo_id in seen:
+            continue
+        try:
+            reply = bus.probe(servo_id, retries=0)
+        except CommunicationError:
+            report.unsure = True  # bytes came back, but no clean reply: likely two servos on one ID
+            report.duplicates.append(servo_id)
+            continue
+        if reply is not None:
+            seen[servo_id] = reply
+            if servo_id not in heard:
+                report.unsure = True  # answered alone but hidden in the broadcast: a collision
+
+
+def _emit(report: RateReport, replies: Dict[int, PingReply], result: ScanResult, session: Session, registry, bus: Bus, on_found) -> None:
+    for servo_id in sorted(replies):
+        reply = replies[servo_id]
+        table = registry.by_number(reply.model_number)
+        found = Found(servo_id, table.model if table else None, reply.model_number, reply.firmware, report.baud, str(bus.url), bool(reply.error & 0x80))
+        session.remember(reply)
+        result.found.append(found)
+        report.found.append(servo_id)
+        if on_found:
+            on_found(found)

@@ -41,6 +41,9 @@ class Session:
     def forget(self, servo_id: int) -> None:
         self._info.pop(servo_id, None)
 
+    def knows(self, servo_id: int) -> bool:
+        return servo_id in self._info
+
     def info(self, servo_id: int) -> ServoInfo:
         """Model and firmware of ``servo_id`` (pinged once per session).
 

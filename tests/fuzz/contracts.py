@@ -256,11 +256,13 @@ def check_plan_text(text: str, name: str = "plan.yaml") -> str:
 
 
 def _check_plan(plan: Any) -> None:
+    """An accepted plan holds only values the bus can use: IDs 0..252, rates some DYNAMIXEL has."""
     from dxlcli.ops.plan import Plan
+    from dxlcli.ops.targets import DYNAMIXEL_RATES
 
     if not isinstance(plan, Plan):
         raise Violation(f"plan loader returned something else: {type(plan).__name__}")
-    if not _whole(plan.baud, 1, 10**8) or not all(_whole(r, 1, 10**8) for r in plan.search):
+    if plan.baud not in DYNAMIXEL_RATES or not all(r in DYNAMIXEL_RATES for r in plan.search):
         raise Violation(f"plan accepted a bad rate: baud {plan.baud!r}, search {plan.search!r}"[:200])
     if plan.port is not None and not isinstance(plan.port, str):
         raise Violation(f"plan accepted a port that is not text: {plan.port!r}"[:200])
@@ -270,7 +272,7 @@ def _check_plan(plan: Any) -> None:
         for entry in servo.items:
             if not _whole(entry.value, -(1 << 63), 1 << 64):
                 raise Violation(f"plan accepted a bad item value: {entry.value!r}"[:200])
-    if not _whole(plan.new_from.get("id"), 0, 252) or not _whole(plan.new_from.get("baud"), 1, 10**8):
+    if not _whole(plan.new_from.get("id"), 0, 252) or plan.new_from.get("baud") not in DYNAMIXEL_RATES:
         raise Violation(f"plan accepted a bad new_servos.from: {plan.new_from!r}"[:200])
     if not all(_whole(i, 0, 252) for i in plan.new_assign):
         raise Violation(f"plan accepted a bad new_servos.assign: {plan.new_assign!r}"[:200])
@@ -410,6 +412,10 @@ FIXED: Dict[str, Bug] = {
     "B21": Bug("dxlcli/capture/hexdump.py", "an xxd line whose text column starts with two hex digits and '|' (bytes 34 43 7C: '4C|...') gives one byte too many: '4C' is read as data",
                (("capture", (b"00000000: 3443 7c00 0000 0000 0000 0000 0000 0000  4C|.............\n", "xxd", b"4C|" + bytes(13))),),
                ("capture|Violation:capture read other bytes than a clean xxd capture holds",)),
+    "B22": Bug("dxlcli/ops/plan.py parse_plan (new_servos.from.baud)", "new_servos.from.baud takes any positive number (123 or 2**64 bps); "
+               "bus.baud and bus.search are checked against the DYNAMIXEL rates, this one is not",
+               (("plan", _SERVO + "new_servos: {from: {baud: 123}, assign: [1]}\n"), ("plan", _SERVO + "new_servos: {from: {baud: 18446744073709551616}, assign: [1]}\n")),
+               ("plan|Violation:plan accepted a bad new_servos.from",)),
 }
 
 # Bugs open now: tolerated by the random fuzz tests (by signature), reproduced by strict xfails.

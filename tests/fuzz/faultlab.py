@@ -451,12 +451,18 @@ def timed(fn: Callable[..., Any], *args: Any, **kwargs: Any) -> Tuple[Any, float
 # under the current code; each has a strict-xfail test in test_faults.py. (bug id -> where, what, reproduction)
 ALL_20 = {"drop": 0.2, "corrupt": 0.2, "noise": 0.2}
 ALL_5 = {"drop": 0.05, "corrupt": 0.05, "noise": 0.05}
-FAULT_BUGS: Dict[str, Tuple[str, str, str, int, Dict[str, Any]]] = {}  # F1-F6 were fixed (ops/identity.py, ops/scan.py)
+FAULT_BUGS: Dict[str, Tuple[str, str, str, int, Dict[str, Any]]] = {}
+# Fixed: F1-F6 (ops/identity.py, ops/scan.py: commit 0c55a56); F7 (ops/scan.py: a servo alone at its rate whose
+# only broadcast-ping reply was lost left no trace; the scan now tests the line and asks every rate again on loss).
+FIXED_FAULT_REPRODUCTIONS: Dict[str, Tuple[str, int, Dict[str, Any]]] = {"F7": ("scan", 500018, {"drop": 0.05})}
 
 
 def reproduce(bug_id: str) -> str:
     """Run a FAULT_BUGS reproduction; the verdict ("verified", "unaccounted", "missed_silently", ...)."""
-    _, _, op, seed, knobs = FAULT_BUGS[bug_id]
+    if bug_id in FIXED_FAULT_REPRODUCTIONS:
+        op, seed, knobs = FIXED_FAULT_REPRODUCTIONS[bug_id]
+    else:
+        _, _, op, seed, knobs = FAULT_BUGS[bug_id]
     if op == "scan":
         return scan_trial(SCAN_BENCH, seed, list(range(21)), **knobs)[0]
     if op == "apply":

@@ -54,7 +54,13 @@ def test_changes_under_5_percent_faults_leave_no_servo_unaccounted(op):
 
 @pytest.mark.parametrize(
     "bug_id",
-    [pytest.param(b, marks=pytest.mark.xfail(strict=True, reason=f"{b} {where}: {what}")) for b, (where, what, *_) in lab.FAULT_BUGS.items()],
+    [pytest.param(b, marks=pytest.mark.xfail(strict=True, reason=f"{b} {where}: {what}")) for b, (where, what, *_) in lab.FAULT_BUGS.items()]
+    or [pytest.param("none", marks=pytest.mark.skip(reason="no fault bug is open (faultlab.FAULT_BUGS is empty)"))],
 )
 def test_known_fault_bug(bug_id):
+    assert lab.reproduce(bug_id) in ("verified", "found_all", "found_all_unsure", "missed_unsure", "untouched", "reported")
+
+
+@pytest.mark.parametrize("bug_id", sorted(lab.FIXED_FAULT_REPRODUCTIONS))
+def test_fixed_fault_bug_stays_fixed(bug_id):
     assert lab.reproduce(bug_id) in ("verified", "found_all", "found_all_unsure", "missed_unsure", "untouched", "reported")
