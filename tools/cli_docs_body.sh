@@ -65,10 +65,19 @@ One broadcast ping per baud rate (every servo answers in turn), all X-series
 rates (57600 first, then 1M, 115200, 2M, 3M, 4M, 4.5M, 9600) and IDs 0..252
 by default. Each rate is listened to long enough for the slowest reply
 spacing firmware is known to use (see [performance.md](performance.md)); the
-window ends early once every ID asked for has answered. At a rate where
-servos answered it listens one more round, so a reply lost on the line does
-not hide a servo (`--retries 0`: one round only). Results stream as they
-come; a progress bar runs on stderr on a terminal.
+window ends early once every ID asked for has answered.
+
+A reply lost on the line (the servo never heard the ping) leaves no trace,
+so the scan tests the line: at each rate where servos answered it pings them
+one by one 64 to 256 times, which costs far less than a second window. Any
+failed test ping, any bytes that form no packet, or a servo answering twice
+means the line loses replies: the scan warns ("the line ... loses replies
+... about 8% of exchanges"), then asks every rate again, as many rounds as
+that loss rate needs for a servo to have missed all of them with odds under
+1 in 10,000. `--retries N` caps the rounds at 1 + N (default 3); a rate that
+needed more, or whose last round still found a servo, is reported unsure,
+with the `--retries` to use. `--retries 0`: one round, no test. Results
+stream as they come; a progress bar runs on stderr on a terminal.
 
 Options: `--baud 57600,1M` or `all`, `--ids 1-20,30`, `--fast` (stop
 listening as soon as the line goes quiet: assumes replies back to back),

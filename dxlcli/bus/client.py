@@ -28,7 +28,6 @@ from dxlcli.errors import BadReplyError, DeviceError, NoReplyError, PortError
 from dxlcli.protocol import (
     BROADCAST_ID,
     BadFrame,
-    Frame,
     Instruction,
     InstructionPacket,
     StatusPacket,
@@ -44,7 +43,7 @@ from dxlcli.protocol.instructions import ERROR_MEANINGS
 PING_REPLY_BYTES = 14
 STATUS_OVERHEAD = 11  # header(4) ID LEN(2) INST ERR CRC(2)
 DEFAULT_RETURN_DELAY_S = 0.0005  # X series default: 250 x 2 us
-MARGIN_S = 0.003  # OS scheduling and USB frame slack
+MARGIN_S = 0.002  # OS scheduling and USB frame slack (the latency timer is counted on its own)
 DEFAULT_RETRIES = 2
 MAX_REPLY_LENGTH = 4096  # the length field the parser accepts from a servo
 SHORTEST_PACKET = 10  # what the parser asks for first (a ping, or our own echo of one)

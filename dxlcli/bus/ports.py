@@ -9,7 +9,6 @@ lazily. Never imports registry (the bus works on raw addresses).
 from __future__ import annotations
 
 import errno
-import glob
 import os
 import sys
 from dataclasses import dataclass

@@ -85,8 +85,8 @@ def scan_notes(result) -> list:
             signs.append(f"ID {', '.join(map(str, sorted(set(late))))} answered only when asked again")
         if any(r.garbage_bytes or r.duplicates for r in result.rates):
             signs.append("bytes formed no packet")
-        notes.append(f"warning: the line on {result.port} loses replies ({'; '.join(signs)}); every rate was asked again. "
-                     "Check cables, termination and the supply")
+        notes.append(f"warning: the line on {result.port} loses replies ({'; '.join(signs)}; about {result.loss:.0%} of exchanges); "
+                     f"every rate was asked again. Check cables, termination and the supply")
     for report in result.rates:
         if not report.unsure:
             continue
@@ -97,6 +97,6 @@ def scan_notes(result) -> list:
                 "two servos may share an ID, or noise hid a reply; rerun with --thorough or 'dxl doctor'"
             )
         else:
-            notes.append(f"warning: at {format_baud(report.baud)} on {result.port}, servos were still appearing in the last "
-                         "round: more may hide; rerun with --retries 5")
+            notes.append(f"warning: at {format_baud(report.baud)} on {result.port}, {report.rounds} rounds are too few on this "
+                         f"line to be sure no servo was missed; rerun with --retries {max(result.rounds_needed, report.rounds + 2) - 1}")
     return notes

@@ -10,13 +10,15 @@ A reply lost without a trace (the servo never heard the ping) looks exactly
 like an empty rate, so with retries (``rounds`` > 1) the scan tests the line:
 at every rate where servos answered it pings them one by one a few dozen
 times (cheap: no window to wait out). Any sign of loss there, garbage, or a
-servo answering twice sends the scan round every rate again until a round
-finds nothing new; a rate still finding new servos in its last round is
-reported unsure.
+servo answering twice sends the scan round every rate again: as many rounds
+as the loss measured says are needed for a servo to be unlikely (MISS_TARGET)
+to have missed all of them. Where ``rounds`` does not allow that many, or the
+last round still found a servo, the rate is reported unsure.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence
 
@@ -29,9 +31,10 @@ PING_REPLY_BYTES = 14
 MAX_RETURN_DELAY_S = 254 * 2e-6  # Return Delay Time at its maximum (X series: 2 us a unit)
 ROBOTIS_SLOT_S = 0.003  # the per-ID budget ROBOTIS' SDK allows a broadcast-ping reply
 MARGIN_S = 0.003
-PROBES_MIN = 32  # unicast pings that test the line at a rate where servos answered
-PROBES_MAX = 128
+PROBES_MIN = 64  # unicast pings that test the line at a rate where servos answered
+PROBES_MAX = 256
 PROBE_SHARE = 0.1  # ... or more where they are cheap: up to a tenth of that rate's broadcast window
+MISS_TARGET = 1e-4  # on a lossy line, ask each rate until a servo is this unlikely to have missed every round
 
 
 @dataclass
@@ -80,6 +83,8 @@ class ScanResult:
     found: List[Found] = field(default_factory=list)
     rates: List[RateReport] = field(default_factory=list)
     rescanned: bool = False  # the line showed loss, so every rate was asked again
+    loss: float = 0.0  # estimated share of exchanges lost (0 when no loss was seen)
+    rounds_needed: int = 1
 
     @property
     def unsure(self) -> bool:
@@ -105,6 +110,22 @@ def broadcast_window(max_id: int, baud: int, latency_s: float) -> float:
 def quiet_gap(baud: int, latency_s: float) -> float:
     """--fast: how long the line must stay quiet before no more replies are expected."""
     return wire_time(PING_REPLY_BYTES, baud) + MAX_RETURN_DELAY_S + latency_s + MARGIN_S
+
+
+def loss_estimate(reports: Sequence[RateReport]) -> float:
+    """Share of exchanges lost, from the test pings and the replies missing from first rounds (a cautious estimate)."""
+    failed = sum(r.probes_failed for r in reports)
+    tried = sum(r.probes for r in reports)
+    late = sum(len(r.found_late) for r in reports)
+    answered = sum(len(r.found) for r in reports)
+    return min(0.9, (failed + late + 1) / (tried + answered + 2))
+
+
+def rounds_needed(loss: float) -> int:
+    """Broadcast rounds at a rate after which a servo that answers has missed all of them with odds under MISS_TARGET."""
+    if loss <= 0:
+        return 1
+    return max(2, math.ceil(math.log(MISS_TARGET) / math.log(loss)))
 
 
 def probe_count(baud: int, latency_s: float, max_id: int = 252) -> int:
@@ -142,7 +163,6 @@ def scan_bus(
     session = Session(bus)
     registry = get_registry()
     result = ScanResult(port=str(bus.url))
-    wanted = set(ids)
     seen_at: Dict[int, Dict[int, PingReply]] = {}
     reports: Dict[int, RateReport] = {}
     for rate in rates:
@@ -154,16 +174,20 @@ def scan_bus(
         _rounds(bus, report, seen, ids, mode, rounds, until_quiet=False)
         if mode == "thorough":
             _unicast_sweep(bus, report, seen, ids)
-        if rounds > 1 and seen and mode != "fast" and not report.lossy:
+        if rounds > 1 and seen and mode != "fast":
             _test_line(bus, report, seen, max(ids))
         _emit(report, seen, result, session, registry, bus, on_found)
     if rounds > 1 and mode != "fast" and any(r.lossy for r in reports.values()):
         result.rescanned = True
+        result.loss = loss_estimate(list(reports.values()))
+        result.rounds_needed = needed = rounds_needed(result.loss)
         for rate in rates:
             bus.set_baud(rate)
             report, seen = reports[rate], seen_at[rate]
             before = set(seen)
-            _rounds(bus, report, seen, ids, mode, rounds - 1, until_quiet=True)
+            _rounds(bus, report, seen, ids, mode, min(needed, rounds) - report.rounds, until_quiet=True)
+            if report.rounds < needed and not set(seen) >= set(ids):
+                report.unsure = True  # --retries does not allow the rounds this line needs
             report.found_late += [i for i in sorted(set(seen) - before) if i not in report.found_late]
             _emit(report, {i: seen[i] for i in sorted(set(seen) - before)}, result, session, registry, bus, on_found)
     for rate in rates:
@@ -177,11 +201,12 @@ def _rounds(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Seque
     """Broadcast up to ``budget`` times at the current rate; stop when nothing more is to be learnt.
 
     First pass (``until_quiet`` False): ask again only when garbage hid a reply.
-    Rescan (True): ask until one round brings no new servo; a last round that
-    still did is unsure.
+    Rescan (True): ask ``budget`` times (the line is known to lose replies, so a
+    round with nothing new proves little); a last round that still found a
+    servo is unsure.
     """
     wanted = set(ids)
-    for attempt in range(max(1, budget)):
+    for attempt in range(budget if until_quiet else max(1, budget)):
         answer = _broadcast(bus, ids, fast=(mode == "fast"))
         report.rounds += 1
         report.garbage_bytes += sum(len(b.raw) for b in answer.bad)
@@ -193,16 +218,14 @@ def _rounds(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Seque
         if set(seen) >= wanted:
             return
         if until_quiet:
-            if not new and not answer.bad:
-                return
-            if attempt == budget - 1:
-                report.unsure = True  # the last round still found servos (or garbage): more may hide
+            if attempt == budget - 1 and new:
+                report.unsure = True  # the last round still found a servo: more may hide
         elif not answer.bad:
             return
 
 
 def _test_line(bus: Bus, report: RateReport, seen: Dict[int, PingReply], max_id: int) -> None:
-    """Ping the servos found here one by one; stop at the first failure (that is the evidence)."""
+    """Ping the servos found here one by one: any failure is evidence of loss, and the count measures it."""
     order = sorted(seen)
     for n in range(probe_count(bus.baud, bus.latency_s, max_id)):
         report.probes += 1
@@ -212,7 +235,6 @@ def _test_line(bus: Bus, report: RateReport, seen: Dict[int, PingReply], max_id:
             reply = None
         if reply is None:
             report.probes_failed += 1
-            return
 
 
 def _unicast_sweep(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Sequence[int]) -> None:

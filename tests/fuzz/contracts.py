@@ -244,7 +244,7 @@ def _whole(value: Any, low: int, high: int) -> bool:
 
 def check_plan_text(text: str, name: str = "plan.yaml") -> str:
     """``parse_plan``: a Plan whose fields are of the right kind, or InputError naming the file."""
-    from dxlcli.ops.plan import Plan, parse_plan
+    from dxlcli.ops.plan import parse_plan
 
     try:
         plan = parse_plan(text, name)

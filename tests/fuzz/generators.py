@@ -334,7 +334,7 @@ def hostile_yaml(rng: random.Random) -> str:
     roll = rng.randrange(5)
     if roll == 0:  # alias fan-out ("billion laughs"), kept small enough to finish
         levels, width = rng.randrange(1, 5), rng.randrange(2, 8)
-        lines = [f"a0: &a0 [" + ",".join(["1"] * width) + "]"]
+        lines = ["a0: &a0 [" + ",".join(["1"] * width) + "]"]
         for i in range(1, levels):
             lines.append(f"a{i}: &a{i} [" + ",".join([f"*a{i - 1}"] * width) + "]")
         lines.append(f"servos: [*a{levels - 1}]")

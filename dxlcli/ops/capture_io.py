@@ -1,0 +1,139 @@
+"""Opening captures (files, stdin, words on the command line), saving them, and ``Sniffer``: a port only read."""
+
+from __future__ import annotations
+
+import contextlib
+import gc
+import time
+from collections import deque
+from typing import Any, Callable, Deque, Dict, Iterator, List, Optional, Sequence, Tuple
+
+from dxlcli.capture import (
+    Capture,
+    CaptureWriter,
+    ListenOnly,
+    Record,
+    RecordStream,
+    hex_argument_chunks,
+    open_capture,
+    port_chunks,
+)
+from dxlcli.errors import InputError
+from dxlcli.capture.pairing import CAPTURE_MAX_LENGTH
+
+Entry = Dict[str, Any]
+from dxlcli.ops.frame_decode import Chunks
+
+# ---------------------------------------------------------------- captures and live buses
+def open_capture_file(path: Optional[str], fmt: str, sample_rate: Optional[float] = None, stdin: Any = None) -> Tuple[Capture, Any]:
+    """Open a capture file (or stdin) for streaming: ``(capture, handle)``; close the handle after.
+
+    Raises:
+        InputError: the file cannot be read, or is not in the forced format.
+    """
+    if path is not None:
+        try:
+            handle = open(path, "rb")
+        except OSError as error:
+            raise InputError(f"cannot read {path}: {error.strerror}") from None
+        what = path
+    else:
+        handle, what = stdin, "stdin"
+    try:
+        return open_capture(handle, fmt, what, sample_rate), handle
+    except BaseException:
+        if path is not None:
+            handle.close()
+        raise
+
+
+def argument_chunks(words: Sequence[str]) -> Chunks:
+    """Chunks from hex given as command-line words."""
+    return list(hex_argument_chunks(list(words)))
+
+
+def save_capture(path: str, comment: str) -> CaptureWriter:
+    """A new ``time,data`` capture file for ``Sniffer(save=...)``.
+
+    Raises:
+        InputError: the file exists (never overwritten) or cannot be created.
+    """
+    return CaptureWriter(path, comment)
+
+
+def open_listen_port(url: str, baud: int) -> Any:
+    """A port on ``url`` at ``baud``, wrapped so it can only be read.
+
+    Raises:
+        PortError: the port cannot be opened.
+    """
+    from dxlcli.bus import open_port
+
+    return ListenOnly(open_port(url, baud))
+
+
+class Sniffer:
+    """Records from a live bus as they arrive; ``finish()`` after a stop or Ctrl-C gives the rest.
+
+    The port is only ever read. ``save`` (a CaptureWriter) gets every chunk with
+    its time in seconds since the start. After ``idle_s`` of silence the open
+    exchange is closed, so an unanswered instruction is reported without
+    waiting for the next one.
+    """
+
+    def __init__(self, port: Any, save: Any = None, idle_s: float = 0.25, clock: Callable[[], float] = time.monotonic, max_length: int = CAPTURE_MAX_LENGTH) -> None:
+        self.port = port if isinstance(port, ListenOnly) else ListenOnly(port)
+        self.save = save
+        self.idle_s = idle_s
+        self.clock = clock
+        self.stream = RecordStream(max_length)
+        self.started = clock()
+        self.bytes_in = 0
+        self._ready: Deque[Record] = deque()  # decoded, not yet handed out (survives a Ctrl-C)
+
+    def elapsed(self) -> float:
+        return self.clock() - self.started
+
+    def records(self, stop: Optional[Callable[[], bool]] = None) -> Iterator[Record]:
+        """Records as they complete, until ``stop()`` is true (or the caller stops iterating)."""
+        ready = self._ready
+        last_data = last_flush = self.started
+        for data, now in port_chunks(self.port, self.clock, stop=stop):
+            if data:
+                self.bytes_in += len(data)
+                at = round(now - self.started, 6)
+                if self.save is not None:
+                    self.save.write(at, data)
+                    if now - last_flush > 0.5:
+                        self.save.flush()
+                        last_flush = now
+                last_data = now
+                ready.extend(self.stream.feed(data, [(0, at)]))
+            elif now - last_data >= self.idle_s:
+                ready.extend(self.stream.expire())
+                last_data = now
+            while ready:
+                yield ready.popleft()
+
+    def finish(self) -> List[Record]:
+        """What was held back, once the listening has stopped."""
+        if self.save is not None:
+            self.save.flush()
+        rest = list(self._ready) + self.stream.close()
+        self._ready.clear()
+        return rest
+
+
+@contextlib.contextmanager
+def relaxed_gc() -> Iterator[None]:
+    """Collect garbage less often while decoding a large capture.
+
+    Decoding makes millions of short-lived, cycle-free objects; the default
+    thresholds run a collection every 700 of them (about 15% of the time).
+    """
+    old = gc.get_threshold()
+    gc.set_threshold(50000, 20, 100)
+    try:
+        yield
+    finally:
+        gc.set_threshold(*old)

@@ -1,0 +1,192 @@
+"""`dxl frame build`: packets from words (instruction, ID, addresses or item names, values)."""
+
+from __future__ import annotations
+
+from typing import Any, Callable, Dict, List, Optional, Sequence
+
+from dxlcli.capture.hextext import parse_hex_token
+from dxlcli.errors import InputError
+from dxlcli.protocol import (
+    BROADCAST_ID,
+    Packet,
+    StatusPacket,
+    builders,
+    encode,
+    hex_bytes,
+)
+
+Entry = Dict[str, Any]
+# (servo_id, address, length) -> item name, or None. A namer may also have
+# learn(servo_id, model_number) and describe(servo_id, address, length, raw, units).
+ItemNamer = Callable[[int, int, int], Optional[str]]
+
+
+# ---------------------------------------------------------------- encode
+def parse_int(text: str, what: str) -> int:
+    """A decimal or 0x-prefixed whole number."""
+    try:
+        return int(text, 0) if text.lower().startswith("0x") else int(text, 10)
+    except ValueError:
+        raise InputError(f"{what} must be a whole number (decimal or 0x hex), not {text!r}") from None
+
+
+def parse_servo_id(text: str, what: str = "ID") -> int:
+    if text.lower() in ("broadcast", "bc"):
+        return BROADCAST_ID
+    return parse_int(text, what)
+
+
+_RESET_WORDS = {"all": 0xFF, "keep-id": 0x01, "keep-id-baud": 0x02}
+
+
+def _split(token: str, parts: int, form: str) -> List[str]:
+    pieces = token.split(":")
+    if len(pieces) != parts:
+        raise InputError(f"{token!r} is not of the form {form}")
+    return pieces
+
+
+# name -> usage
+ENCODE_FORMS: Dict[str, str] = {
+    "ping": "ping ID",
+    "read": "read ID ADDRESS LENGTH",
+    "write": "write ID ADDRESS DATA",
+    "reg-write": "reg-write ID ADDRESS DATA",
+    "action": "action ID",
+    "factory-reset": "factory-reset ID OPTION",
+    "reboot": "reboot ID",
+    "clear": "clear ID",
+    "sync-read": "sync-read ADDRESS LENGTH ID...",
+    "fast-sync-read": "fast-sync-read ADDRESS LENGTH ID...",
+    "sync-write": "sync-write ADDRESS LENGTH ID:DATA...",
+    "bulk-read": "bulk-read ID:ADDRESS:LENGTH...",
+    "fast-bulk-read": "fast-bulk-read ID:ADDRESS:LENGTH...",
+    "bulk-write": "bulk-write ID:ADDRESS:DATA...",
+    "status": "status ID ERROR [PARAMS]",
+}
+
+# (address or item name) -> (address, size, value encoder) when a registry is in play
+AddressResolver = Callable[[str], Optional["ResolvedItem"]]
+
+
+class ResolvedItem:
+    """An item name resolved by the registry: where it is and how to encode a number for it."""
+
+    def __init__(self, name: str, address: int, size: int, encode_value: Callable[[str], bytes]) -> None:
+        self.name, self.address, self.size, self.encode_value = name, address, size, encode_value
+
+
+def _address(text: str, resolve: Optional[AddressResolver]) -> "tuple[int, Optional[ResolvedItem]]":
+    try:
+        return parse_int(text, "ADDRESS"), None
+    except InputError:
+        if resolve is None:
+            raise InputError(
+                f"ADDRESS {text!r} is not a number; to use an item name, say which model with --model"
+            ) from None
+        item = resolve(text)
+        return item.address, item
+
+
+def _data(words: Sequence[str], item: Optional[ResolvedItem], form: str) -> bytes:
+    if not words:
+        raise InputError(f"missing DATA; usage: {form}")
+    if item is not None:
+        if len(words) != 1:
+            raise InputError(f"give one number for {item.name}, not {len(words)} words")
+        return item.encode_value(words[0])
+    return parse_hex_token(" ".join(words), "DATA")
+
+
+def build_packet(name: str, args: Sequence[str], resolve: Optional[AddressResolver] = None) -> Packet:
+    """The packet that ``dxl frame encode NAME ARGS...`` describes.
+
+    Raises:
+        InputError: unknown form, wrong argument count, bad number, hex or ID.
+    """
+    form = ENCODE_FORMS.get(name)
+    if form is None:
+        raise InputError(f"unknown instruction {name!r}; use one of: {', '.join(ENCODE_FORMS)}")
+    args = list(args)
+
+    def need(count: int, exact: bool = True) -> None:
+        if len(args) < count or (exact and len(args) != count):
+            raise InputError(f"{name} takes {form.split(' ', 1)[1]}; got {len(args)} argument(s)")
+
+    if name in ("ping", "action", "reboot", "clear"):
+        need(1)
+        servo_id = parse_servo_id(args[0])
+        return {
+            "ping": builders.ping,
+            "action": builders.action,
+            "reboot": builders.reboot,
+            "clear": builders.clear_multi_turn,
+        }[name](servo_id)
+    if name == "read":
+        need(3)
+        address, item = _address(args[1], resolve)
+        return builders.read(parse_servo_id(args[0]), address, parse_int(args[2], "LENGTH"))
+    if name in ("write", "reg-write"):
+        need(3, exact=False)
+        address, item = _address(args[1], resolve)
+        data = _data(args[2:], item, form)
+        build = builders.write if name == "write" else builders.reg_write
+        return build(parse_servo_id(args[0]), address, data)
+    if name == "factory-reset":
+        need(2)
+        word = args[1].lower()
+        option = _RESET_WORDS[word] if word in _RESET_WORDS else parse_int(args[1], "OPTION")
+        return builders.factory_reset(parse_servo_id(args[0]), option)
+    if name in ("sync-read", "fast-sync-read"):
+        need(3, exact=False)
+        address, _ = _address(args[0], resolve)
+        ids = [parse_servo_id(a) for a in args[2:]]
+        return builders.sync_read(address, parse_int(args[1], "LENGTH"), ids, fast=name.startswith("fast"))
+    if name == "sync-write":
+        need(3, exact=False)
+        address, _ = _address(args[0], resolve)
+        writes = {}
+        for token in args[2:]:
+            id_text, data_text = _split(token, 2, "ID:DATA")
+            servo_id = parse_servo_id(id_text)
+            if servo_id in writes:
+                raise InputError(f"ID {servo_id} appears twice in the sync write; each ID may appear once")
+            writes[servo_id] = parse_hex_token(data_text, f"DATA for ID {servo_id}")
+        return builders.sync_write(address, parse_int(args[1], "LENGTH"), writes)
+    if name in ("bulk-read", "fast-bulk-read"):
+        need(1, exact=False)
+        entries = []
+        for token in args:
+            id_text, address_text, length_text = _split(token, 3, "ID:ADDRESS:LENGTH")
+            address, _ = _address(address_text, resolve)
+            entries.append((parse_servo_id(id_text), address, parse_int(length_text, "LENGTH")))
+        return builders.bulk_read(entries, fast=name.startswith("fast"))
+    if name == "bulk-write":
+        need(1, exact=False)
+        entries = []
+        for token in args:
+            id_text, address_text, data_text = _split(token, 3, "ID:ADDRESS:DATA")
+            address, _ = _address(address_text, resolve)
+            entries.append((parse_servo_id(id_text), address, parse_hex_token(data_text, "DATA")))
+        return builders.bulk_write(entries)
+    # status
+    need(2, exact=False)
+    params = parse_hex_token(" ".join(args[2:]), "PARAMS") if len(args) > 2 else b""
+    return builders.status(parse_servo_id(args[0]), parse_int(args[1], "ERROR"), params)
+
+
+def encode_result(packet: Packet) -> Entry:
+    """What `frame encode` reports: the wire hex and the packet's parts."""
+    wire = encode(packet)
+    # header(4) ID LEN(2) INST [ERR] PARAMS CRC(2): anything beyond is stuffing
+    unstuffed_length = 10 + (1 if isinstance(packet, StatusPacket) else 0) + len(packet.params)
+    return {
+        "hex": hex_bytes(wire),
+        "length": len(wire),
+        "id": packet.servo_id,
+        "instruction": packet.key,
+        "instruction_code": int(packet.instruction),
+        "params": hex_bytes(packet.params),
+        "crc": hex_bytes(wire[-2:]),
+        "stuffed": len(wire) > unstuffed_length,
+    }

@@ -1,0 +1,321 @@
+"""Captured bytes to JSON-ready entries, one per packet or skipped run.
+
+Each status packet is paired with the instruction it answers
+(capture.pairing), items are named from the registry, times are kept. A
+packet that failed its CRC keeps its header fields but no values.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, Iterable, Iterator, List, Optional, Tuple
+
+from dxlcli.capture import (
+    Record,
+    RecordStream,
+    iter_records,
+)
+from dxlcli.protocol import (
+    BROADCAST_ID,
+    BadFrame,
+    Event,
+    Frame,
+    Instruction,
+    InstructionPacket,
+    Packet,
+    StatusPacket,
+    decode_fields,
+    describe_error,
+    hex_bytes,
+    instruction_key,
+    instruction_title,
+)
+from dxlcli.capture.pairing import CAPTURE_MAX_LENGTH
+from dxlcli.protocol.parser import BAD_CRC
+
+from dxlcli.ops.frame_build import Entry, ItemNamer
+
+# ---------------------------------------------------------------- decode
+# A namer (ops.naming.StreamNamer) answers, per ID: the item name of a span
+# (__call__), the item's signed value (value), everything at once for the JSON
+# fields (describe), and learns models from ping replies (learn).
+
+
+def _key(code: int) -> str:
+    key = _KEYS.get(code)
+    if key is None:
+        key = _KEYS[code] = instruction_key(code)
+    return key
+
+
+_KEYS: Dict[int, str] = {}
+
+
+def _label(address: int, length: int, servo_id: int, namer: Optional[ItemNamer], part: Optional[Dict[str, Any]] = None) -> str:
+    """"Goal Position (116)", or "address 116"; ``part`` holds the name when _decorate found it."""
+    if part is not None and hasattr(namer, "describe"):
+        name = part.get("item")  # _decorate asked the namer already
+    else:
+        name = namer(servo_id, address, length) if namer else None
+    return f"{name} ({address})" if name else f"address {address}"
+
+
+def _shown(part: Dict[str, Any]) -> str:
+    """A value as the summary line shows it: signed when an item says so, with its unit when asked."""
+    value = part.get("item_value", part.get("value"))
+    if part.get("unit_value") is not None:
+        return f"{value} ({part['unit_value']:g} {part['unit']})"
+    return str(value)
+
+
+def _summary(packet: Packet, fields: Dict[str, Any], namer: Optional[ItemNamer]) -> str:
+    who = "broadcast" if packet.servo_id == BROADCAST_ID else f"ID {packet.servo_id}"
+    if isinstance(packet, StatusPacket):
+        head = f"Status from {who}"
+        if packet.error:
+            head += f": {describe_error(packet.error)}"
+        if "model_number" in fields:
+            return f"{head}: model {fields['model_number']}, firmware {fields['firmware']}"
+        if "slots" in fields:
+            parts = [
+                f"ID {s['id']} = {_shown(s) if s['crc_ok'] else 'CRC bad'}"
+                + (f" ({s['error_text']})" if s["error"] else "")
+                for s in fields["slots"]
+            ]
+            return f"{head} (fast reply): " + ", ".join(parts)
+        if fields.get("address") is not None and fields.get("data") is not None:
+            label = _label(fields["address"], fields["length"], packet.servo_id, namer, fields)
+            return f"{head}: {label} = {_shown(fields)}"
+        if fields.get("data") is not None:
+            return f"{head}: data {fields['data']}"
+        return head if packet.error else f"{head}: ok"
+    title = packet.title
+    code = packet.instruction
+    if code in (Instruction.WRITE, Instruction.REG_WRITE) and "address" in fields:
+        target = fields.get("item") or f"address {fields['address']}"
+        tail = " (held until Action)" if code == Instruction.REG_WRITE else ""
+        return f"{title} {target} = {_shown(fields)} to {who}{tail}"
+    if code == Instruction.READ and "address" in fields:
+        label = _label(fields["address"], fields["length"], packet.servo_id, namer, fields)
+        return f"Read {label}, {fields['length']} bytes, from {who}"
+    if code == Instruction.FACTORY_RESET and "option" in fields:
+        return f"Factory Reset {who}: {fields['option_name'] or 'unknown option'}"
+    if code == Instruction.CLEAR:
+        return f"Clear multi-turn of {who}"
+    if "ids" in fields:
+        ids = ", ".join(str(i) for i in fields["ids"])
+        label = _label(fields["address"], fields["length"], fields["ids"][0], namer, fields)
+        return f"{title} {label}, {fields['length']} bytes, from IDs {ids}"
+    if "reads" in fields:
+        parts = [
+            f"ID {r['id']}: {_label(r['address'], r['length'], r['id'], namer, r)}, {r['length']} bytes"
+            for r in fields["reads"]
+        ]
+        return f"{title} " + "; ".join(parts)
+    if "writes" in fields and fields["writes"]:
+        address = fields.get("address")
+        parts = []
+        for w in fields["writes"]:
+            at, length = w.get("address", address), w.get("length", fields.get("length", 0))
+            parts.append(f"ID {w['id']}: {_label(at, length, w['id'], namer, w)} = {_shown(w)}")
+        return f"{title} " + "; ".join(parts)
+    return f"{title} {who}"
+
+
+def _decorate(packet: Packet, fields: Dict[str, Any], request: Optional[InstructionPacket], namer: Any, units: bool) -> None:
+    """Add item names, signed values and (with ``units``) unit values from the registry to ``fields``."""
+    describe = getattr(namer, "describe", None)
+    if describe is None:
+        return
+    servo_id = packet.servo_id
+    address, length = fields.get("address"), fields.get("length")
+    if address is not None and length is not None:
+        # a group instruction goes to 254: name its span on the model of the first ID it lists
+        first = fields["ids"][0] if fields.get("ids") else fields["writes"][0]["id"] if fields.get("writes") else servo_id
+        fields.update(describe(first, address, length, fields.get("value"), units))
+    for write in fields.get("writes") or ():
+        write.update(describe(write["id"], write.get("address", address), write.get("length", length), write.get("value"), units))
+    for read in fields.get("reads") or ():
+        read.update(describe(read["id"], read["address"], read["length"], None, units))
+    if fields.get("slots") and request is not None:
+        asked, _ = decode_fields(request)
+        spans = {r["id"]: (r["address"], r["length"]) for r in asked.get("reads", ())}
+        for slot in fields["slots"]:
+            at, size = spans.get(slot["id"], (asked.get("address"), asked.get("length")))
+            if at is not None and size is not None:
+                slot.update(describe(slot["id"], at, size, slot.get("value"), units))
+
+
+_READ_CODES = (Instruction.READ, Instruction.SYNC_READ, Instruction.BULK_READ)
+_layout: List[Any] = [None, None]  # [request, {servo_id: (address, length)} or None]: the last request read
+_ERROR_TEXTS: Dict[int, str] = {}
+
+
+def _error_text(error: int) -> str:
+    text = _ERROR_TEXTS.get(error)
+    if text is None:
+        text = _ERROR_TEXTS[error] = describe_error(error)
+    return text
+
+
+def _read_layout(request: InstructionPacket) -> Optional[Dict[int, Tuple[int, int]]]:
+    """Where each ID's data comes from in a (good) read request; decoded once per exchange."""
+    if _layout[0] is request:
+        return _layout[1]
+    fields, problem = decode_fields(request)
+    layout = None
+    if problem is None:
+        if request.instruction == Instruction.READ:
+            layout = {request.servo_id: (fields["address"], fields["length"])}
+        elif request.instruction == Instruction.SYNC_READ:
+            layout = {i: (fields["address"], fields["length"]) for i in fields["ids"]}
+        else:
+            layout = {r["id"]: (r["address"], r["length"]) for r in fields["reads"]}
+    _layout[0], _layout[1] = request, layout
+    return layout
+
+
+def _status_fields(packet: StatusPacket, request: Optional[InstructionPacket]) -> Tuple[Dict[str, Any], Optional[str]]:
+    """``decode_fields(packet, request)``, faster for the common case: the reply to a read.
+
+    A Sync Read's six replies would each decode the request twice; here it is
+    decoded once. The result is the same dict (tests/capture compares them).
+    """
+    if request is not None and packet.servo_id != BROADCAST_ID and request.instruction in _READ_CODES:
+        layout = _read_layout(request)
+        span = layout.get(packet.servo_id) if layout is not None else None
+        if span is not None:
+            params = packet.params
+            size = len(params)
+            fields = {
+                "error_text": _error_text(packet.error),
+                "address": span[0],
+                "length": size,
+                "data": params.hex(" ").upper(),
+                "value": int.from_bytes(params, "little") if 1 <= size <= 8 else None,
+            }
+            if packet.error == 0 and size != span[1]:
+                return fields, f"{size} data bytes, the request asked for {span[1]}"
+            return fields, None
+    return decode_fields(packet, request)
+
+
+def _frame_entry(frame: Frame, request: Optional[InstructionPacket], namer: Optional[ItemNamer], time: Optional[float], units: bool = False) -> Entry:
+    packet = frame.packet
+    is_status = packet.__class__ is StatusPacket
+    fields, problem = _status_fields(packet, request) if is_status else decode_fields(packet)
+    if namer is not None:
+        _decorate(packet, fields, request, namer, units)
+    entry: Entry = {
+        "kind": "status" if is_status else "instruction",
+        "offset": frame.offset,
+        "time": time,
+        "id": packet.servo_id,
+        "instruction": _key(packet.instruction),
+        "instruction_code": int(packet.instruction),
+        "params": packet.params.hex(" ").upper(),
+        "crc_ok": True,
+        "stuffed": frame.stuffed,
+        "raw": frame.raw.hex(" ").upper(),
+    }
+    if is_status:
+        entry["error"] = packet.error
+        entry["error_text"] = _error_text(packet.error)
+    entry["fields"] = fields
+    entry["problem"] = problem
+    entry["summary"] = _summary(packet, fields, namer)
+    return entry
+
+
+def _bad_entry(bad: BadFrame, time: Optional[float]) -> Entry:
+    if bad.kind == BAD_CRC:
+        is_status = bad.instruction == Instruction.STATUS
+        title = "Status" if is_status else instruction_title(bad.instruction)
+        return {
+            "kind": "status" if is_status else "instruction",
+            "offset": bad.offset,
+            "time": time,
+            "id": bad.servo_id,
+            "instruction": _key(bad.instruction),
+            "instruction_code": bad.instruction,
+            "params": None,
+            "crc_ok": False,
+            "crc_expected": f"0x{bad.crc_expected:04X}",
+            "crc_received": f"0x{bad.crc_received:04X}",
+            "stuffed": None,
+            "raw": hex_bytes(bad.raw),
+            "fields": None,
+            "problem": bad.reason,
+            "summary": f"{bad.reason}: {title} of ID {bad.servo_id}, values not shown",
+        }
+    return {
+        "kind": "skipped",
+        "offset": bad.offset,
+        "time": time,
+        "raw": hex_bytes(bad.raw),
+        "length": len(bad.raw),
+        "reason": bad.reason,
+        "reason_code": bad.kind,
+    }
+
+
+def record_entry(record: Record, namer: Optional[ItemNamer] = None, units: bool = False) -> Entry:
+    """The JSON-ready dict of one record: the frame mode's fields, ``time``, and the pairing.
+
+    Packets carry ``reply_to`` (the index of the instruction a status answers);
+    instructions ``replies``, ``missing_replies`` (IDs) and ``retry_of``;
+    statuses ``latency_s`` and ``unsolicited``. Skipped runs carry neither.
+    """
+    event = record.event
+    if event.__class__ is Frame:
+        entry = _frame_entry(event, record.request, namer, record.time, units)
+        if entry["kind"] == "status":
+            learn = getattr(namer, "learn", None)
+            if learn is not None and "model_number" in entry["fields"]:
+                learn(event.packet.servo_id, entry["fields"]["model_number"])
+    else:
+        entry = _bad_entry(event, record.time)
+    kind = entry["kind"]
+    if kind == "instruction":
+        entry["reply_to"] = None
+        entry["replies"] = record.replies if record.replies is not None else []
+        entry["missing_replies"] = record.missing if record.missing is not None else []
+        entry["retry_of"] = record.retry_of
+    elif kind == "status":
+        entry["reply_to"] = record.reply_to
+        entry["latency_s"] = record.latency_s
+        entry["unsolicited"] = record.unsolicited
+    entry["index"] = record.index
+    return entry
+
+
+Chunks = Iterable[Tuple[bytes, Optional[List[Tuple[int, float]]]]]
+
+
+def decode_records(chunks: Chunks, namer: Optional[ItemNamer] = None, units: bool = False, max_length: int = CAPTURE_MAX_LENGTH) -> Iterator[Tuple[Record, Entry]]:
+    """``(record, entry)`` for every packet and skipped run of a capture, streaming."""
+    for record in iter_records(chunks, max_length):
+        yield record, record_entry(record, namer, units)
+
+
+def decode_chunks(chunks: Chunks, namer: Optional[ItemNamer] = None, units: bool = False, max_length: int = CAPTURE_MAX_LENGTH) -> Iterator[Entry]:
+    """An entry for every packet and skipped run of a capture given as ``(bytes, marks)`` chunks."""
+    for record in iter_records(chunks, max_length):
+        yield record_entry(record, namer, units)
+
+
+def decode_stream(data: bytes, namer: Optional[ItemNamer] = None, max_length: int = CAPTURE_MAX_LENGTH) -> List[Entry]:
+    """Decode a whole capture. Each status entry carries ``reply_to``: the index
+    of the instruction it answers, or None."""
+    return list(decode_chunks([(data, None)], namer, max_length=max_length))
+
+
+def iter_entries(events: Iterable[Event], namer: Optional[ItemNamer] = None) -> Iterator[Entry]:
+    """Entries for parser events already in hand, pairing replies with requests."""
+    stream = RecordStream()
+    for record in stream.add_events(list(events)) + stream.expire():
+        yield record_entry(record, namer)
+
+
+def entry_is_clean(entry: Entry) -> bool:
+    """True for a packet that passed its CRC and decoded without a problem."""
+    return entry["kind"] != "skipped" and entry["crc_ok"] and not entry.get("problem")
