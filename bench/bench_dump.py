@@ -7,8 +7,9 @@ items) at 57600, and ID 3 at 1 Mbps, through ``sim://?timing=wire`` in this
 process:
 
 - dxlcli: ``dump_servo(Session(connect(url, baud)), id)`` (what ``dxl dump``
-  runs): a ping to learn the model, then one Read per span of items. A
-  second dump in the same session knows the model and skips the ping.
+  runs): one Read per span of items; with the model not yet known, the
+  first span is read from address 0, which also tells the model (no ping).
+  A second dump in the same session knows the model from the start.
 - SDK:    ``PacketHandler.readTxRx(port, id, address, size)`` for each item
   the dump returned (the SDK has no dump; this is what a script does), its
   PortHandler attached to a sim:// serial object (bench_harness.attach_sdk).
@@ -80,7 +81,7 @@ def main() -> None:
         note(f"fig 5 {rate}: dxlcli {[round(r[0][0], 4) for r in runs]} s, SDK {[round(r[0], 3) for r in ref_runs]} s")
         rows.append(row("5", f"dump ID {servo_id} @ {rate}: reads", fresh[1], len(items), "transactions", None,
                         baseline_name="SDK, item by item", note=f"{fresh[3]} items", target_text="1 or 2", met=fresh[1] <= 2))
-        rows.append(row("5", f"dump ID {servo_id} @ {rate}: transactions, model unknown (ping + reads)", fresh[2], len(items),
+        rows.append(row("5", f"dump ID {servo_id} @ {rate}: transactions, model unknown (no ping: the first read tells it)", fresh[2], len(items),
                         "transactions", None, baseline_name="SDK, item by item", target_text="1 or 2", met=fresh[2] <= 2))
         rows.append(row("5", f"dump ID {servo_id} @ {rate}: transactions, model known", known[2], len(items),
                         "transactions", None, baseline_name="SDK, item by item", target_text="1 or 2", met=known[2] <= 2))

@@ -124,8 +124,8 @@ def main() -> int:
             bad += tally.wrong + tally.crashes
     if "scan" in sections:
         print(f"\n## Scan (dxl scan's rounds, 57600 and 1 Mbps, IDs {args.scan_ids}; servos 1-3 at 57600, 4 at 1 Mbps)\n")
-        print("| faults | scans | found all | found all, said unsure | missed, said unsure | MISSED SILENTLY | phantoms | crashes | faults injected | s |")
-        print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+        print("| faults | scans | found all | found all, said unsure | missed, said unsure | none found (exit 3) | MISSED SILENTLY | phantoms | crashes | faults injected | s |")
+        print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
         conditions = [(f"{kind} {p:.0%}", lab.SCAN_BENCH, _knobs(kind, p), scan_ids) for p in RATES for kind in ("drop", "corrupt", "noise", "all")]
         conditions.append(("silent ID 2 (not to be found)", lab.SCAN_BENCH, {"silent": 2}, scan_ids))
         conditions.append(("collision on ID 1 (must say unsure)", lab.COLLISION, {}, scan_ids))
@@ -134,7 +134,7 @@ def main() -> int:
         jobs = [(name, text, knobs, ids, args.trials if len(ids) < 100 else max(1, args.trials // 10), args.seed + i) for i, (name, text, knobs, ids) in enumerate(conditions)]
         examples = []
         for name, knobs, tally, seconds, _ in _map(_scan_job, jobs, args.jobs):
-            print(f"| {name} | {tally.trials} | {tally.found_all} | {tally.found_all_unsure} | {tally.missed_unsure} | {tally.missed_silently} | {tally.phantoms} | {tally.crashes} | {tally.faults:,} | {seconds:.0f} |")
+            print(f"| {name} | {tally.trials} | {tally.found_all} | {tally.found_all_unsure} | {tally.missed_unsure} | {tally.found_none} | {tally.missed_silently} | {tally.phantoms} | {tally.crashes} | {tally.faults:,} | {seconds:.0f} |")
             totals["faults"] += tally.faults
             totals["missed_silently"] += tally.missed_silently
             totals["crashes"] += tally.crashes

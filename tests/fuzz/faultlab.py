@@ -201,6 +201,7 @@ class ScanTally:
     found_all: int = 0
     found_all_unsure: int = 0
     missed_unsure: int = 0
+    found_none: int = 0  # every servo's reply lost: `dxl scan` exits 3, "no servo answered" (an error, not a result)
     missed_silently: int = 0  # missed a servo and did not say it was unsure: must be 0
     phantoms: int = 0  # reported a servo that is not there: must be 0
     crashes: int = 0
@@ -230,6 +231,8 @@ def scan_trial(text: str, seed: int, ids: Sequence[int], rates: Sequence[int] = 
         detail = f"found {sorted(found.items())}, truth {sorted(truth.items())}, unsure {result.unsure}"
         if extra:
             return "phantom", counter.injected, detail
+        if missing and not found and not result.unsure:
+            return "found_none", counter.injected, detail
         if missing:
             return ("missed_unsure" if result.unsure else "missed_silently"), counter.injected, detail
         return ("found_all_unsure" if result.unsure else "found_all"), counter.injected, detail
