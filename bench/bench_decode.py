@@ -11,7 +11,7 @@ damage, truncation, collisions and baud-rate garbage), then times:
 - summary:      parse + pairing + the --summary counters (no entry dicts)
 - entries:      parse + pairing + a JSON-ready dict per packet
 - full JSON:    entries + json.dumps of each (what --format jsonl writes)
-- json list:    entries, indented as --json writes them
+- json list:    entries written by --json's EntryWriter (a list, one object a line)
 
 and prints MB/s (CPU time, best of --repeat) and the ratio against 1.05 MB/s,
 what the fastest DYNAMIXEL rate (10.5 Mbps, 10 bits a byte) carries. Then it
@@ -154,15 +154,30 @@ def full_json(data: bytes) -> int:
     return size
 
 
+class _Sink:
+    """A stream that only counts what is written to it."""
+
+    def __init__(self) -> None:
+        self.size = 0
+
+    def write(self, text: str) -> None:
+        self.size += len(text)
+
+    def flush(self) -> None:
+        pass
+
+
 def json_list(data: bytes) -> int:
-    """What --json writes: the list, item by item, indented (json's indent path is pure Python)."""
+    """What --json writes: the real EntryWriter (one compact object a line in a list) into a counting sink."""
+    from dxlcli.cli.render import EntryWriter
     from dxlcli.ops.frames import decode_chunks
 
-    pretty = json.JSONEncoder(indent=2).encode
-    size = 0
+    writer = EntryWriter("json")
+    writer.out = sink = _Sink()
     for entry in decode_chunks(((c, None) for c in chunks(data))):
-        size += len(pretty(entry).replace("\n", "\n  "))
-    return size
+        writer.write(entry)
+    writer.close()
+    return sink.size
 
 
 STAGES: List[tuple] = [

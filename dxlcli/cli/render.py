@@ -345,8 +345,9 @@ def frame_entry_lines(entry: Dict[str, Any]) -> List[str]:
 class EntryWriter:
     """Writes entries as they come: text blocks, one JSON list (streamed), or JSON lines.
 
-    The JSON list is byte for byte what ``emit_json(list)`` prints, written item
-    by item, so a capture of any size never has to fit in memory.
+    The JSON list holds one compact object a line (``jq .`` indents it): written
+    item by item, so a capture of any size never has to fit in memory, and by
+    json's C encoder (indenting is pure Python, and was 2x slower than the bus).
     """
 
     def __init__(self, mode: str, flush: bool = False) -> None:
@@ -355,15 +356,13 @@ class EntryWriter:
         self.count = 0
         self.out = sys.stdout  # the stream of this run (a test runner swaps it)
         self._dumps = json.JSONEncoder(separators=(",", ":")).encode
-        self._pretty = json.JSONEncoder(indent=2).encode
 
     def write(self, entry: Dict[str, Any]) -> None:
         out = self.out
         if self.mode == "jsonl":
             out.write(self._dumps(entry) + "\n")
         elif self.mode == "json":
-            body = "  " + self._pretty(entry).replace("\n", "\n  ")
-            out.write(("[\n" if not self.count else ",\n") + body)
+            out.write(("[\n" if not self.count else ",\n") + self._dumps(entry))
         else:
             out.write(("\n" if self.count else "") + "\n".join(frame_entry_lines(entry)) + "\n")
         self.count += 1

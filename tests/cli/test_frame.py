@@ -203,11 +203,13 @@ def capture_file(tmp_path, name, content):
     return str(path)
 
 
-def test_decode_json_list_is_streamed_byte_for_byte_as_one_document(tmp_path):
+def test_decode_json_list_is_one_document_with_one_object_a_line(tmp_path):
     path = capture_file(tmp_path, "loop.bin", LOOP_DATA)
     result = run("frame", "decode", "--file", path, "--json")
     entries = json.loads(result.stdout)
-    assert result.stdout == json.dumps(entries, indent=2) + "\n"
+    lines = result.stdout.splitlines()
+    assert lines[0] == "[" and lines[-1] == "]" and len(lines) == len(entries) + 2
+    assert [json.loads(line.rstrip(",")) for line in lines[1:-1]] == entries
     assert len(entries) == len(LOOP.expect) and result.exit_code == 1
 
 
