@@ -283,7 +283,7 @@ class Bus:
                     self._settle(starts)
                 return {i: got[i] for i in expected}
         missing = [i for i in expected if i not in got]
-        raise self._failure(packet, missing, corrupt, wire)
+        raise self._failure(packet, missing, corrupt, wire, attempts)
 
     def _settle(self, starts: List[float]) -> None:
         """After a retry, the reply taken may be the late answer to the first attempt, with
@@ -317,7 +317,7 @@ class Bus:
                 if attempt:
                     self._settle(starts)
                 return status
-        raise self._failure(packet, [servo_id], corrupt, wire)
+        raise self._failure(packet, [servo_id], corrupt, wire, attempts)
 
     def _read_reply(self, servo_id: int, deadline: float) -> bytes:
         """The bytes the parser path would ask for first: the shortest packet (or
@@ -459,7 +459,7 @@ class Bus:
                 self.on_traffic("rx", chunk)
             received += chunk
 
-    def _failure(self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes) -> Exception:
+    def _failure(self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes, tries: Optional[int] = None) -> Exception:
         if corrupt:
             # bytes came and were bad: a servo is answering, and the last attempt's reply (or a
             # slow earlier one) may still be on its way; wait one window and drop it, so it cannot
@@ -472,7 +472,7 @@ class Bus:
         ids = ", ".join(str(i) for i in missing)
         who = f"ID {ids}" if len(missing) == 1 else f"IDs {ids}"
         window_ms = self.window(len(wire), STATUS_OVERHEAD) * 1000
-        tries = self.retries + 1
+        tries = tries if tries is not None else self.retries + 1
         if corrupt:
             names = {"garbage": "garbage", "bad_crc": "CRC bad", "bad_length": "impossible length", "truncated": "truncated"}
             reasons = sorted({names.get(b.kind, b.kind) for b in corrupt})

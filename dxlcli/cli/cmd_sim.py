@@ -49,6 +49,8 @@ def init(path: str, servos: Tuple[str, ...], force: bool) -> None:
 @click.argument("path", required=False, type=click.Path(dir_okay=False, path_type=str))
 @click.option("--link", metavar="NAME", type=click.Path(dir_okay=False, path_type=str),
               help="Keep a symlink NAME to the pty while serving (removed on exit).")
+@click.option("--tap", metavar="NAME", type=click.Path(dir_okay=False, path_type=str),
+              help="Also keep a symlink NAME to a listen-only pty that carries every byte on the line, both ways (for dxl sniff).")
 @click.option("--timing", type=click.Choice(["immediate", "wire"]), default="immediate", show_default=True,
               help="wire: pace replies as a real bus would (10 bits a byte, Return Delay Time).")
 @click.option("--stagger", type=click.Choice(STAGGERS), default="back-to-back", show_default=True,
@@ -58,7 +60,7 @@ def init(path: str, servos: Tuple[str, ...], force: bool) -> None:
 @click.option("--noise", type=PROBABILITY, default=0.0, metavar="P", help="Chance of garbage bytes before a reply.")
 @click.option("--silent", "silent", multiple=True, metavar="ID[,ID]", help="IDs that never answer (repeatable).")
 @click.option("--seed", type=int, default=None, metavar="N", help="Seed the fault dice, so a run repeats.")
-def serve(path: Optional[str], link: Optional[str], timing: str, stagger: str, drop: float, corrupt: float,
+def serve(path: Optional[str], link: Optional[str], tap: Optional[str], timing: str, stagger: str, drop: float, corrupt: float,
           noise: float, silent: Tuple[str, ...], seed: Optional[int]) -> None:
     """Serve a simulated bus on a pseudo-terminal until Ctrl-C.
 
@@ -70,6 +72,7 @@ def serve(path: Optional[str], link: Optional[str], timing: str, stagger: str, d
     Examples:
       dxl sim serve bench.yaml --link /tmp/ttyDXL
       dxl sim serve --timing wire --drop 0.05 --seed 1
+      dxl sim serve --link /tmp/ttyDXL --tap /tmp/ttyTAP   # then: dxl sniff --port /tmp/ttyTAP
     """
     import sys
 
@@ -80,6 +83,8 @@ def serve(path: Optional[str], link: Optional[str], timing: str, stagger: str, d
         sys.stdout.flush()
         where = f"bus file {path}" if path else "the built-in bench"
         via = f" (link {link})" if link else ""
-        click.echo(f"serving {count} servos from {where} on {device}{via}; Ctrl-C to stop", err=True)
+        listen = f"; every byte also on {tap} (listen only)" if tap else ""
+        click.echo(f"serving {count} servos from {where} on {device}{via}{listen}; Ctrl-C to stop", err=True)
 
-    serve_bench(path, link, announce, timing=timing, stagger=stagger, drop=drop, corrupt=corrupt, noise=noise, silent=silent, seed=seed)
+    serve_bench(path, link, announce, timing=timing, stagger=stagger, drop=drop, corrupt=corrupt, noise=noise, silent=silent, seed=seed,
+                tap=tap)

@@ -30,6 +30,7 @@ class AppContext:
         self.retries: Optional[int] = None
         self._bus: Any = None
         self._session: Any = None
+        self._received: Any = None  # --verbose: the parser of bytes received, across reads
         self._noted = set()
 
     # ------------------------------------------------------------ notes
@@ -90,14 +91,35 @@ class AppContext:
         return self._session
 
     def _show_traffic(self, direction: str, data: bytes) -> None:
-        from dxlcli.ops.frames import decode_stream
+        """--verbose: every frame sent and received. Received bytes come in pieces (a header, then
+        the rest), so they go through one parser and each packet is shown once it is whole."""
+        from dxlcli.ops.frames import decode_stream, iter_entries
+        from dxlcli.protocol import StreamParser
 
-        arrow = ">" if direction == "tx" else "<"
-        for entry in decode_stream(data):
+        if direction == "tx":
+            self._flush_received()
+            self._show(">", decode_stream(data))
+            return
+        if self._received is None:
+            self._received = StreamParser(max_length=4096)
+        self._show("<", iter_entries(self._received.feed(data)))
+
+    def _flush_received(self) -> None:
+        """Show what arrived but never made a whole packet (a reply cut short)."""
+        from dxlcli.ops.frames import iter_entries
+
+        if self._received is not None:
+            self._show("<", iter_entries(self._received.close()))
+            self._received = None
+
+    @staticmethod
+    def _show(arrow: str, entries: Any) -> None:
+        for entry in entries:
             meaning = entry.get("summary") or entry.get("reason")
             click.echo(f"{arrow} {entry['raw']} :: {meaning}", err=True)
 
     def close(self) -> None:
+        self._flush_received()
         if self._bus is not None:
             self._bus.close()
             self._bus = None

@@ -52,8 +52,11 @@ def serve_bench(
     noise: float = 0.0,
     silent: Sequence[str] = (),
     seed: Optional[int] = None,
+    tap: Optional[str] = None,
 ) -> None:
     """Serve the bus of ``path`` (or the built-in bench) on a pty until Ctrl-C or SIGTERM.
+
+    ``tap``: also keep a symlink of that name to a listen-only pty carrying every byte on the line.
 
     ``announce(device, servo_count)`` is called once the pty exists.
     """
@@ -62,5 +65,6 @@ def serve_bench(
     silent_ids = parse_silent(silent)
     bus = world.get_bus(path or "")
     faults = world.Faults(drop=drop, corrupt=corrupt, noise=noise, silent=silent_ids, rng=random.Random(seed))
-    server = pty.PtyServer(bus, timing=timing, stagger=stagger, faults=faults, link=Path(link) if link else None)
+    server = pty.PtyServer(bus, timing=timing, stagger=stagger, faults=faults, link=Path(link) if link else None,
+                           tap=Path(tap) if tap else None)
     pty.run(server, lambda device: announce(device, len(bus.servos)))

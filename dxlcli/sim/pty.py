@@ -11,6 +11,11 @@ from the slave side at each request: the TCGETS2 ioctl (struct termios2,
 TCSETS2/BOTHER; when it fails, ``termios.tcgetattr`` and the B* constants.
 Servos at another rate stay silent, as on a real bus.
 
+With ``tap``, a second pty carries a copy of every byte on the line, both
+directions in order (requests as they arrive, replies when they are due): a
+listen-only port for `dxl sniff`, as a second adapter on a real bus. A tap
+nobody reads loses bytes rather than stalling the bus.
+
 One ``select()`` with a timeout waits for requests and for the next reply to
 be due: no busy loop. Posix only. Imports sim.world and errors; never serial,
 click or rich.
@@ -92,6 +97,7 @@ class PtyServer:
         stagger: str = "back-to-back",
         faults: Optional[Faults] = None,
         link: Optional[Path] = None,
+        tap: Optional[Path] = None,
     ) -> None:
         if timing not in ("immediate", "wire"):
             raise InputError(f"timing {timing!r} is not one of immediate, wire")
@@ -100,6 +106,10 @@ class PtyServer:
         self.stagger = stagger
         self.faults = faults or Faults()
         self.link = Path(link) if link is not None else None
+        self.tap_link = Path(tap) if tap is not None else None
+        self.tap_master: Optional[int] = None
+        self.tap_slave: Optional[int] = None
+        self.tap_device: Optional[str] = None
         self.master: Optional[int] = None
         self.slave: Optional[int] = None
         self._wake_r: Optional[int] = None
@@ -115,36 +125,39 @@ class PtyServer:
         Raises:
             InputError: the link path is taken by something that is not a symlink.
         """
-        if self.link is not None and self.link.exists() and not self.link.is_symlink():
-            raise InputError(f"--link {self.link} exists and is not a symlink; remove it or choose another name")
+        for link, option in ((self.link, "--link"), (self.tap_link, "--tap")):
+            if link is not None and link.exists() and not link.is_symlink():
+                raise InputError(f"{option} {link} exists and is not a symlink; remove it or choose another name")
         self.master, self.slave = os.openpty()
         self._wake_r, self._wake_w = os.pipe()  # stop() writes here, so select() returns at once
         tty.setraw(self.slave)  # no echo, no line editing, no CR/LF translation: bytes pass as sent
         self.device = os.ttyname(self.slave)
+        if self.tap_link is not None:
+            self.tap_master, self.tap_slave = os.openpty()
+            tty.setraw(self.tap_slave)
+            os.set_blocking(self.tap_master, False)
+            self.tap_device = os.ttyname(self.tap_slave)
+            _replace_link(self.tap_link, self.tap_device)
         if self.link is not None:
-            # a stale link from a killed server is replaced: symlink to a temp name, then rename over
-            tmp = self.link.with_name(f".{self.link.name}.{os.getpid()}")
-            if tmp.is_symlink():
-                tmp.unlink()
-            os.symlink(self.device, tmp)
-            os.replace(tmp, self.link)
+            _replace_link(self.link, self.device)
         return self.device
 
     def close(self) -> None:
-        """Remove the link (if it is still ours) and close the pty."""
-        if self.link is not None and self.link.is_symlink():
-            try:
-                if os.readlink(self.link) == self.device:
-                    self.link.unlink()
-            except OSError:
-                pass
-        for fd in (self.master, self.slave, self._wake_r, self._wake_w):
+        """Remove the links (if they are still ours) and close the ptys."""
+        for link, device in ((self.link, self.device), (self.tap_link, self.tap_device)):
+            if link is not None and link.is_symlink():
+                try:
+                    if os.readlink(link) == device:
+                        link.unlink()
+                except OSError:
+                    pass
+        for fd in (self.master, self.slave, self.tap_master, self.tap_slave, self._wake_r, self._wake_w):
             if fd is not None:
                 try:
                     os.close(fd)
                 except OSError:
                     pass
-        self.master = self.slave = self._wake_r = self._wake_w = None
+        self.master = self.slave = self.tap_master = self.tap_slave = self._wake_r = self._wake_w = None
 
     def stop(self) -> None:
         """Ask ``serve`` to return (from a signal handler or another thread)."""
@@ -179,9 +192,12 @@ class PtyServer:
             wait = IDLE_WAIT_S
             if self._pending:
                 wait = max(0.0, min(wait, self._pending[0][0] - time.monotonic()))
-            readable, _, _ = select.select([self.master, self._wake_r], [], [], wait)
+            watched = [self.master, self._wake_r] + ([self.tap_master] if self.tap_master is not None else [])
+            readable, _, _ = select.select(watched, [], [], wait)
             if self.master in readable:
                 self._receive()
+            if self.tap_master is not None and self.tap_master in readable:
+                self._drain_tap()
             self._flush_due()
 
     def _receive(self) -> None:
@@ -193,6 +209,7 @@ class PtyServer:
             return
         if not data:
             return
+        self._to_tap(data)
         arrived = time.monotonic()
         baud = self.baud() or 0
         replies = self.bus.transact(data, baud, self.faults, self.stagger)
@@ -209,6 +226,7 @@ class PtyServer:
         now = time.monotonic()
         while self._pending and self._pending[0][0] <= now:
             _, reply = self._pending.pop(0)
+            self._to_tap(reply)
             view = memoryview(reply)
             while view:
                 try:
@@ -217,6 +235,32 @@ class PtyServer:
                     select.select([], [self.master], [], IDLE_WAIT_S)
                     continue
                 view = view[written:]
+
+
+    def _to_tap(self, data: bytes) -> None:
+        """Copy line bytes to the tap; what its reader has not taken yet is dropped, never waited for."""
+        if self.tap_master is None:
+            return
+        try:
+            os.write(self.tap_master, data)
+        except (BlockingIOError, OSError):
+            pass
+
+    def _drain_tap(self) -> None:
+        """A listener has nothing to say on the line: what it writes is read and dropped."""
+        try:
+            os.read(self.tap_master, READ_CHUNK)
+        except OSError:
+            pass
+
+
+def _replace_link(link: Path, device: str) -> None:
+    """Point ``link`` at ``device``; a stale link from a killed server is replaced (temp name, then rename)."""
+    tmp = link.with_name(f".{link.name}.{os.getpid()}")
+    if tmp.is_symlink():
+        tmp.unlink()
+    os.symlink(device, tmp)
+    os.replace(tmp, link)
 
 
 def run(server: PtyServer, announce: Callable[[str], None]) -> None:
