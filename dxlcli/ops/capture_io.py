@@ -64,12 +64,19 @@ def save_capture(path: str, comment: str) -> CaptureWriter:
 def open_listen_port(url: str, baud: int) -> Any:
     """A port on ``url`` at ``baud``, wrapped so it can only be read.
 
+    What the port buffered before now is dropped: listening starts at the open.
+
     Raises:
         PortError: the port cannot be opened.
     """
     from dxlcli.bus import open_port
 
-    return ListenOnly(open_port(url, baud))
+    port = open_port(url, baud)
+    try:
+        port.reset_input_buffer()
+    except Exception:  # a port that cannot flush (some URL handlers) is read as it is
+        pass
+    return ListenOnly(port)
 
 
 class Sniffer:

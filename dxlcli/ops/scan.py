@@ -8,8 +8,8 @@ every remaining ID one by one, which finds servos a collision hid.
 
 A reply lost without a trace (the servo never heard the ping) looks exactly
 like an empty rate, so with retries (``rounds`` > 1) the scan tests the line:
-at every rate where servos answered it pings them one by one a few dozen
-times (cheap: no window to wait out). Any sign of loss there, garbage, or a
+at every rate where servos answered it pings them one by one, 64 to 256
+times (cheap next to a second window). Any sign of loss there, garbage, or a
 servo answering twice sends the scan round every rate again: as many rounds
 as the loss measured says are needed for a servo to be unlikely (MISS_TARGET)
 to have missed all of them. Where ``rounds`` does not allow that many, or the
@@ -171,7 +171,7 @@ def scan_bus(
         bus.set_baud(rate)
         report = reports[rate] = RateReport(rate)
         seen = seen_at[rate] = {}
-        _rounds(bus, report, seen, ids, mode, rounds, until_quiet=False)
+        _rounds(bus, report, seen, ids, mode, rounds, rescan=False)
         if mode == "thorough":
             _unicast_sweep(bus, report, seen, ids)
         if rounds > 1 and seen and mode != "fast":
@@ -185,10 +185,9 @@ def scan_bus(
             bus.set_baud(rate)
             report, seen = reports[rate], seen_at[rate]
             before = set(seen)
-            _rounds(bus, report, seen, ids, mode, min(needed, rounds) - report.rounds, until_quiet=True)
+            _rounds(bus, report, seen, ids, mode, min(needed, rounds) - report.rounds, rescan=True)
             if report.rounds < needed and not set(seen) >= set(ids):
                 report.unsure = True  # --retries does not allow the rounds this line needs
-            report.found_late += [i for i in sorted(set(seen) - before) if i not in report.found_late]
             _emit(report, {i: seen[i] for i in sorted(set(seen) - before)}, result, session, registry, bus, on_found)
     for rate in rates:
         if reports[rate].garbage_bytes or reports[rate].duplicates:
@@ -197,16 +196,16 @@ def scan_bus(
     return result
 
 
-def _rounds(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Sequence[int], mode: str, budget: int, *, until_quiet: bool) -> None:
+def _rounds(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Sequence[int], mode: str, budget: int, *, rescan: bool) -> None:
     """Broadcast up to ``budget`` times at the current rate; stop when nothing more is to be learnt.
 
-    First pass (``until_quiet`` False): ask again only when garbage hid a reply.
-    Rescan (True): ask ``budget`` times (the line is known to lose replies, so a
+    First pass: ask again only when garbage hid a reply.
+    ``rescan``: ask ``budget`` times (the line is known to lose replies, so a
     round with nothing new proves little); a last round that still found a
     servo is unsure.
     """
     wanted = set(ids)
-    for attempt in range(budget if until_quiet else max(1, budget)):
+    for attempt in range(budget if rescan else max(1, budget)):
         answer = _broadcast(bus, ids, fast=(mode == "fast"))
         report.rounds += 1
         report.garbage_bytes += sum(len(b.raw) for b in answer.bad)
@@ -217,7 +216,7 @@ def _rounds(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Seque
         seen.update(new)
         if set(seen) >= wanted:
             return
-        if until_quiet:
+        if rescan:
             if attempt == budget - 1 and new:
                 report.unsure = True  # the last round still found a servo: more may hide
         elif not answer.bad:

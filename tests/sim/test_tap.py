@@ -109,3 +109,29 @@ def test_a_tap_nobody_reads_never_stalls_the_bus(tapped):
     finally:
         bus.close()
     assert len(replies) == 400 and all(r.model_number == 1020 for r in replies)
+
+
+def test_sniff_starts_listening_when_it_opens_the_tap(tapped, tmp_path):
+    """Traffic from before the sniffer started sits in the tap's buffer; it must not be replayed (pyserial's posix
+    open flushes it too; open_listen_port flushes for every port kind)."""
+    from dxlcli.ops.connect import connect
+
+    link, tap = tapped
+    bus = connect(str(link), 57600)
+    try:
+        for _ in range(5):
+            bus.ping(2)
+        sniffer = subprocess.Popen(
+            [sys.executable, "-m", "dxlcli", "sniff", "--port", str(tap), "--duration", "2.5", "--json", "--quiet"],
+            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=_env(), cwd=str(tmp_path),
+        )
+        try:
+            time.sleep(1.0)
+            bus.ping(1)
+            out, err = sniffer.communicate(timeout=15)
+        finally:
+            _stop(sniffer)
+    finally:
+        bus.close()
+    ids = {json.loads(line)["id"] for line in out.decode().splitlines() if line.strip()}
+    assert ids == {1}, (ids, err.decode())
