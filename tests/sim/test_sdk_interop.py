@@ -15,6 +15,8 @@ from pathlib import Path
 import pytest
 import yaml
 
+from tests.sim.served import child_env, stop
+
 sdk = pytest.importorskip("dynamixel_sdk")
 pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="pseudo-terminals are posix only")
 
@@ -41,8 +43,7 @@ def served(tmp_path_factory):
         )
     )
     link = folder / "ttyDXL"
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(REPO)] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
+    env = child_env()
     process = subprocess.Popen(
         [sys.executable, "-m", "dxlcli", "sim", "serve", str(busfile), "--link", str(link)],
         stdout=subprocess.PIPE,
@@ -60,13 +61,7 @@ def served(tmp_path_factory):
             time.sleep(0.02)
         yield {"link": link, "process": process, "busfile": busfile}
     finally:
-        if process.poll() is None:
-            process.terminate()
-            try:
-                process.wait(timeout=5)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.wait()
+        stop(process)
         process.stdout.close()
         process.stderr.close()
 
@@ -160,8 +155,7 @@ def test_servo_at_1mbps_answers_only_after_the_sdk_switches(port):
 # ---------------------------------------------------------------- the server's own behaviour
 def _start(folder: Path, *args):
     link = folder / "ttyLIFE"
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(REPO)] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
+    env = child_env()
     process = subprocess.Popen(
         [sys.executable, "-m", "dxlcli", "sim", "serve", "--link", str(link), *args],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=str(folder),

@@ -9,34 +9,31 @@ Bus (another client). The sniffer must hear both directions, in order, paired.
 from __future__ import annotations
 
 import json
-import os
 import subprocess
 import sys
 import time
-from pathlib import Path
 
 import pytest
 
+from tests.sim.served import child_env as _env
+from tests.sim.served import stop as _stop
+
 pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="ptys are posix")
 
-REPO = Path(__file__).resolve().parents[2]
 WAIT_S = 10.0
 
 
-def _env():
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join([str(REPO)] + ([env["PYTHONPATH"]] if env.get("PYTHONPATH") else []))
-    return env
-
-
-def _stop(process):
-    if process.poll() is None:
-        process.terminate()
-        try:
-            process.wait(timeout=5)
-        except subprocess.TimeoutExpired:
-            process.kill()
-            process.wait()
+def start_sniffer(tap, cwd, duration_s: float) -> subprocess.Popen:
+    """`dxl sniff --json` on the tap, returned once it says it is listening (its interpreter may be slow to start)."""
+    sniffer = subprocess.Popen(
+        [sys.executable, "-m", "dxlcli", "sniff", "--port", str(tap), "--duration", str(duration_s), "--json"],
+        stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=_env(), cwd=str(cwd),
+    )
+    line = sniffer.stderr.readline().decode()  # "listening on TAP at 57600 bps ..."; the pipe closes if it dies
+    if "listening on" not in line:
+        _stop(sniffer)
+        pytest.fail(f"dxl sniff did not start: {line}{sniffer.stderr.read().decode()}")
+    return sniffer
 
 
 @pytest.fixture
@@ -65,12 +62,8 @@ def test_sniff_on_the_tap_hears_another_clients_traffic_both_ways(tapped, tmp_pa
     from dxlcli.ops.connect import connect
 
     link, tap = tapped
-    sniffer = subprocess.Popen(
-        [sys.executable, "-m", "dxlcli", "sniff", "--port", str(tap), "--duration", "3", "--json", "--quiet"],
-        stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=_env(), cwd=str(tmp_path),
-    )
+    sniffer = start_sniffer(tap, tmp_path, 3)
     try:
-        time.sleep(1.0)  # the sniffer's interpreter starts and opens the tap
         bus = connect(str(link), 57600)
         try:
             bus.ping(1)
@@ -85,14 +78,20 @@ def test_sniff_on_the_tap_hears_another_clients_traffic_both_ways(tapped, tmp_pa
     assert sniffer.returncode in (0, 1), err.decode()
     entries = [json.loads(line) for line in out.decode().splitlines() if line.strip()]
     seen = [(e["kind"], e["id"], e["instruction"]) for e in entries]
-    assert seen[:6] == [
+    # on a loaded machine a reply may come after the client's window: the client retries, and the
+    # line carries the request twice (the second marked retry_of) and both replies; collapse those runs
+    collapsed = [x for i, x in enumerate(seen) if i == 0 or x != seen[i - 1]]
+    assert collapsed[:6] == [
         ("instruction", 1, "ping"), ("status", 1, "status"),
         ("instruction", 1, "write"), ("status", 1, "status"),
         ("instruction", 1, "read"), ("status", 1, "status"),
     ], seen
     assert ("instruction", 9, "ping") in seen and ("status", 9, "status") not in seen
-    read_reply = entries[5]
-    assert read_reply["reply_to"] == entries[4]["index"] and read_reply["fields"]["value"] == position == 1500
+    ping_9 = next(e for e in entries if e["kind"] == "instruction" and e["id"] == 9)
+    assert ping_9["missing_replies"] == [9]
+    reads = [e["index"] for e in entries if e["instruction"] == "read"]
+    answers = [e for e in entries if e["kind"] == "status" and e["reply_to"] in reads]
+    assert answers and all(e["fields"]["value"] == position == 1500 for e in answers)
     assert all(e["crc_ok"] for e in entries if e["kind"] != "skipped")
     times = [e["time"] for e in entries]
     assert times == sorted(times)
@@ -121,12 +120,8 @@ def test_sniff_starts_listening_when_it_opens_the_tap(tapped, tmp_path):
     try:
         for _ in range(5):
             bus.ping(2)
-        sniffer = subprocess.Popen(
-            [sys.executable, "-m", "dxlcli", "sniff", "--port", str(tap), "--duration", "2.5", "--json", "--quiet"],
-            stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=_env(), cwd=str(tmp_path),
-        )
+        sniffer = start_sniffer(tap, tmp_path, 1.5)
         try:
-            time.sleep(1.0)
             bus.ping(1)
             out, err = sniffer.communicate(timeout=15)
         finally:
