@@ -22,7 +22,7 @@ from __future__ import annotations
 import struct
 import time
 from dataclasses import dataclass, field
-from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Set, Tuple
+from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Set, Tuple
 
 from dxlcli.errors import BadReplyError, DeviceError, NoReplyError, PortError
 from dxlcli.protocol import (
@@ -117,6 +117,7 @@ class Bus:
         self.status_return_levels: Dict[int, int] = {}  # known levels; 2 when unknown
         self.transactions = 0
         self._prepared: Dict[tuple, Tuple[InstructionPacket, bytes]] = {}  # (kind, args) -> packet, wire
+        self._owed: Dict[int, float] = {}  # ID -> until when a reply from its last, failed exchange may still come
 
     # ------------------------------------------------------------ port
     @property
@@ -258,6 +259,8 @@ class Bus:
             ((servo_id, length),) = reply_lengths.items()
             return {servo_id: self._exchange_one(packet, wire, servo_id, length, retries)}
         expected = list(reply_lengths)
+        if self._owed:
+            self._await_owed(expected)
         got: Dict[int, StatusPacket] = {}
         corrupt: List[BadFrame] = []
         attempts = (self.retries if retries is None else retries) + 1
@@ -301,6 +304,8 @@ class Bus:
 
     def _exchange_one(self, packet: InstructionPacket, wire: bytes, servo_id: int, data_length: int, retries: Optional[int]) -> StatusPacket:
         """``exchange`` for one ID: the same windows, retries and errors, less work per reply."""
+        if self._owed:
+            self._await_owed((servo_id,))
         corrupt: List[BadFrame] = []
         attempts = (self.retries if retries is None else retries) + 1
         window = self.window(len(wire), STATUS_OVERHEAD + data_length, 1)
@@ -429,6 +434,8 @@ class Bus:
         the same change twice may not be safe.
         """
         wire = encode_instruction(packet)
+        if self._owed:
+            self._await_owed(ids)
         got: List[StatusPacket] = []
         deadline = time.monotonic() + self.window(len(wire), STATUS_OVERHEAD + data_length, 1)
         self._write(wire)
@@ -459,7 +466,22 @@ class Bus:
                 self.on_traffic("rx", chunk)
             received += chunk
 
+    def _await_owed(self, ids: Iterable[int]) -> None:
+        """Before asking an ID whose last exchange failed in silence: wait until that exchange's reply,
+        if it was only late, has come; the input flush before the request then drops it, so it cannot
+        pass for the answer to this one (a read of another item of the same size would take it)."""
+        horizon = max((self._owed.pop(i, 0.0) for i in ids), default=0.0)
+        remaining = horizon - _monotonic()
+        if remaining > 0:
+            time.sleep(remaining)
+
     def _failure(self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes, tries: Optional[int] = None) -> Exception:
+        if not corrupt:
+            # silence: a reply that is late rather than lost (a slow link, a busy machine) is still to
+            # come; the next request to these IDs waits for it (_await_owed) instead of this one
+            horizon = _monotonic() + self.window(len(wire), STATUS_OVERHEAD * len(missing), len(missing))
+            for servo_id in missing:
+                self._owed[servo_id] = max(horizon, self._owed.get(servo_id, 0.0))
         if corrupt:
             # bytes came and were bad: a servo is answering, and the last attempt's reply (or a
             # slow earlier one) may still be on its way; wait one window and drop it, so it cannot
@@ -625,6 +647,8 @@ class Bus:
 
     def _fast_read(self, packet: InstructionPacket, lengths: List[Tuple[int, int]]) -> Dict[int, bytes]:
         wire = encode_instruction(packet)
+        if self._owed:
+            self._await_owed([i for i, _ in lengths])
         total = 8 + 1 + sum(n + 4 for _, n in lengths) + 0  # header..INST + slots
         corrupt: List[BadFrame] = []
         best: Dict[int, bytes] = {}

@@ -11,3 +11,24 @@ def test_late_replies_do_not_answer_the_next_read(bench):
     for _ in range(5):
         assert int.from_bytes(bus.read(1, 116, 4), "little") == 1000
         assert int.from_bytes(bus.read(1, 112, 4), "little") == 50
+
+
+def test_a_reply_late_past_a_failed_read_does_not_answer_the_next_one(bench):
+    """Silence, then the reply comes: the next read of the same ID (another item, same size) must not take it."""
+    import pytest
+
+    from dxlcli.errors import NoReplyError
+
+    port = open_port(f"sim://{bench}?timing=wire&latency=8", 57600)
+    bus = Bus(port, "sim", retries=0, timeout_s=0.010)  # replies come ~12 ms after the request: after a 10 ms window
+    (servo,) = [s for s in port.bus.servos if s.servo_id == 1]
+    servo.memory[116:120] = (1000).to_bytes(4, "little")  # Goal Position
+    servo.memory[112:116] = (50).to_bytes(4, "little")  # Profile Velocity
+    for _ in range(5):
+        with pytest.raises(NoReplyError):
+            bus.read(1, 116, 4)  # fails in silence at 10 ms; its reply lands at ~12 ms
+        try:
+            value = int.from_bytes(bus.read(1, 112, 4), "little")
+        except NoReplyError:
+            continue  # as slow as the first: an error, fine
+        assert value == 50, "took the late reply of the failed read"
