@@ -117,7 +117,7 @@ class Bus:
         self.status_return_levels: Dict[int, int] = {}  # known levels; 2 when unknown
         self.transactions = 0
         self._prepared: Dict[tuple, Tuple[InstructionPacket, bytes]] = {}  # (kind, args) -> packet, wire
-        self._owed: Dict[int, float] = {}  # ID -> until when a reply from its last, failed exchange may still come
+        self._owed: Dict[int, Tuple[float, bytes]] = {}  # ID -> (until when a late reply may still come, the request)
 
     # ------------------------------------------------------------ port
     @property
@@ -260,7 +260,7 @@ class Bus:
             return {servo_id: self._exchange_one(packet, wire, servo_id, length, retries)}
         expected = list(reply_lengths)
         if self._owed:
-            self._await_owed(expected)
+            self._await_owed(expected, wire)
         got: Dict[int, StatusPacket] = {}
         corrupt: List[BadFrame] = []
         attempts = (self.retries if retries is None else retries) + 1
@@ -305,7 +305,7 @@ class Bus:
     def _exchange_one(self, packet: InstructionPacket, wire: bytes, servo_id: int, data_length: int, retries: Optional[int]) -> StatusPacket:
         """``exchange`` for one ID: the same windows, retries and errors, less work per reply."""
         if self._owed:
-            self._await_owed((servo_id,))
+            self._await_owed((servo_id,), wire)
         corrupt: List[BadFrame] = []
         attempts = (self.retries if retries is None else retries) + 1
         window = self.window(len(wire), STATUS_OVERHEAD + data_length, 1)
@@ -435,7 +435,7 @@ class Bus:
         """
         wire = encode_instruction(packet)
         if self._owed:
-            self._await_owed(ids)
+            self._await_owed(ids, wire)
         got: List[StatusPacket] = []
         deadline = time.monotonic() + self.window(len(wire), STATUS_OVERHEAD + data_length, 1)
         self._write(wire)
@@ -466,11 +466,16 @@ class Bus:
                 self.on_traffic("rx", chunk)
             received += chunk
 
-    def _await_owed(self, ids: Iterable[int]) -> None:
+    def _await_owed(self, ids: Iterable[int], wire: bytes) -> None:
         """Before asking an ID whose last exchange failed in silence: wait until that exchange's reply,
         if it was only late, has come; the input flush before the request then drops it, so it cannot
-        pass for the answer to this one (a read of another item of the same size would take it)."""
-        horizon = max((self._owed.pop(i, 0.0) for i in ids), default=0.0)
+        pass for the answer to this one (a read of another item of the same size would take it).
+        The same ping again needs no wait: a late answer to it says the same."""
+        horizon = 0.0
+        for servo_id in ids:
+            owed = self._owed.pop(servo_id, None)
+            if owed is not None and not (owed[1] == wire and wire[7] == Instruction.PING):
+                horizon = max(horizon, owed[0])
         remaining = horizon - _monotonic()
         if remaining > 0:
             time.sleep(remaining)
@@ -481,7 +486,7 @@ class Bus:
             # come; the next request to these IDs waits for it (_await_owed) instead of this one
             horizon = _monotonic() + self.window(len(wire), STATUS_OVERHEAD * len(missing), len(missing))
             for servo_id in missing:
-                self._owed[servo_id] = max(horizon, self._owed.get(servo_id, 0.0))
+                self._owed[servo_id] = (max(horizon, self._owed.get(servo_id, (0.0, b""))[0]), wire)
         if corrupt:
             # bytes came and were bad: a servo is answering, and the last attempt's reply (or a
             # slow earlier one) may still be on its way; wait one window and drop it, so it cannot
@@ -648,7 +653,7 @@ class Bus:
     def _fast_read(self, packet: InstructionPacket, lengths: List[Tuple[int, int]]) -> Dict[int, bytes]:
         wire = encode_instruction(packet)
         if self._owed:
-            self._await_owed([i for i, _ in lengths])
+            self._await_owed([i for i, _ in lengths], wire)
         total = 8 + 1 + sum(n + 4 for _, n in lengths) + 0  # header..INST + slots
         corrupt: List[BadFrame] = []
         best: Dict[int, bytes] = {}

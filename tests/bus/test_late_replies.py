@@ -32,3 +32,35 @@ def test_a_reply_late_past_a_failed_read_does_not_answer_the_next_one(bench):
         except NoReplyError:
             continue  # as slow as the first: an error, fine
         assert value == 50, "took the late reply of the failed read"
+
+
+def test_only_a_different_request_waits_out_a_failed_ones_late_reply(bench, monkeypatch):
+    """The same ping again goes at once (a late answer says the same); a read of that ID first waits."""
+    import sys
+    import time
+
+    import pytest
+
+    from dxlcli.bus import client
+    from dxlcli.errors import NoReplyError
+
+    waits = []
+    real_sleep = time.sleep
+
+    def sleep(seconds):  # the simulator sleeps too: count only the Bus waiting out a late reply
+        if sys._getframe(1).f_code.co_name == "_await_owed":
+            waits.append(seconds)
+        real_sleep(seconds)
+
+    monkeypatch.setattr(client.time, "sleep", sleep)
+    bus = Bus(open_port(f"sim://{bench}", 57600), "sim", retries=0, timeout_s=0.050)
+    for _ in range(2):
+        with pytest.raises(NoReplyError):
+            bus.ping(9)  # nobody has ID 9
+    assert waits == []
+    with pytest.raises(NoReplyError):
+        bus.read(9, 132, 4)
+    assert len(waits) == 1 and 0 < waits[0] <= 0.050
+    with pytest.raises(NoReplyError):
+        bus.ping(1 + 9)  # another ID owes nothing
+    assert len(waits) == 1
