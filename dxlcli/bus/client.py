@@ -309,12 +309,15 @@ class Bus:
         corrupt: List[BadFrame] = []
         attempts = (self.retries if retries is None else retries) + 1
         window = self.window(len(wire), STATUS_OVERHEAD + data_length, 1)
+        # a ping's status always has its 3 bytes: ask for all of it at once (one wake-up, not two);
+        # other replies may be an 11-byte error status, so ask for no more than the shortest packet first
+        first = PING_REPLY_BYTES if wire[7] == Instruction.PING else SHORTEST_PACKET
         starts: List[float] = []
         for attempt in range(attempts):
             starts.append(_monotonic())
             deadline = starts[-1] + window
             self._write(wire)
-            raw = self._read_reply(servo_id, deadline)
+            raw = self._read_reply(servo_id, deadline, first)
             status = self._clean_status(raw, servo_id, data_length)
             if status is None:
                 status = self._parse_reply(raw, servo_id, data_length, deadline, corrupt)
@@ -324,9 +327,10 @@ class Bus:
                 return status
         raise self._failure(packet, [servo_id], corrupt, wire, attempts)
 
-    def _read_reply(self, servo_id: int, deadline: float) -> bytes:
-        """The bytes the parser path would ask for first: the shortest packet (or
-        all that is waiting), then the rest that a header from ``servo_id`` promises.
+    def _read_reply(self, servo_id: int, deadline: float, first: int = SHORTEST_PACKET) -> bytes:
+        """The bytes the parser path would ask for first: ``first`` bytes (the shortest
+        packet, or a whole ping reply; or all that is waiting), then the rest that a
+        header from ``servo_id`` promises.
 
         The port's timeout is changed only when a read has to wait (see _set_timeout).
         """
@@ -334,12 +338,12 @@ class Bus:
         traffic = self.on_traffic
         try:
             waiting = port.in_waiting
-            if waiting < SHORTEST_PACKET:
+            if waiting < first:
                 remaining = deadline - _monotonic()
-                if remaining <= 0:
+                if remaining <= 0 and waiting < SHORTEST_PACKET:
                     return b""  # the parser path takes what is there at the deadline
-                _set_timeout(port, remaining)
-                waiting = SHORTEST_PACKET
+                _set_timeout(port, max(remaining, 0.0))
+                waiting = first
             raw = port.read(waiting)
             if raw and traffic:
                 traffic("rx", raw)
