@@ -286,7 +286,8 @@ class Bus:
                     self._settle(starts)
                 return {i: got[i] for i in expected}
         missing = [i for i in expected if i not in got]
-        raise self._failure(packet, missing, corrupt, wire, attempts)
+        whole = self.window(len(wire), sum(STATUS_OVERHEAD + n for n in reply_lengths.values()), len(expected))
+        raise self._failure(packet, missing, corrupt, wire, attempts, expected, whole)
 
     def _settle(self, starts: List[float]) -> None:
         """After a retry, the reply taken may be the late answer to the first attempt, with
@@ -325,7 +326,7 @@ class Bus:
                 if attempt:
                     self._settle(starts)
                 return status
-        raise self._failure(packet, [servo_id], corrupt, wire, attempts)
+        raise self._failure(packet, [servo_id], corrupt, wire, attempts, None, window)
 
     def _read_reply(self, servo_id: int, deadline: float, first: int = SHORTEST_PACKET) -> bytes:
         """The bytes the parser path would ask for first: ``first`` bytes (the shortest
@@ -484,22 +485,26 @@ class Bus:
         if remaining > 0:
             time.sleep(remaining)
 
-    def _failure(self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes, tries: Optional[int] = None) -> Exception:
-        if not corrupt:
-            # silence: a reply that is late rather than lost (a slow link, a busy machine) is still to
-            # come; the next request to these IDs waits for it (_await_owed) instead of this one
-            horizon = _monotonic() + self.window(len(wire), STATUS_OVERHEAD * len(missing), len(missing))
-            for servo_id in missing:
-                self._owed[servo_id] = (max(horizon, self._owed.get(servo_id, (0.0, b""))[0]), wire)
+    def _failure(
+        self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes,
+        tries: Optional[int] = None, asked: Optional[Sequence[int]] = None, window_s: Optional[float] = None,
+    ) -> Exception:
         if corrupt:
             # bytes came and were bad: a servo is answering, and the last attempt's reply (or a
-            # slow earlier one) may still be on its way; wait one window and drop it, so it cannot
-            # pass for the reply to the next request. Pure silence costs nothing more.
+            # slow earlier one) may still be on its way; wait one window and drop it.
             time.sleep(self.window(len(wire), sum(STATUS_OVERHEAD for _ in missing), len(missing)))
             try:
                 self.port.reset_input_buffer()
             except Exception as error:
                 raise PortError(f"port {self.url} failed: {error}; is the adapter still plugged in?") from error
+        # Whatever came, a reply that is late rather than lost (a slow link, a busy machine) may still
+        # be on its way from any ID the last attempt asked, answered or not: the next request to one
+        # of them waits for it (_await_owed), so it cannot pass for the answer to that request.
+        if window_s is None:
+            window_s = self.window(len(wire), STATUS_OVERHEAD * len(missing), len(missing))
+        horizon = _monotonic() + window_s
+        for servo_id in asked if asked is not None else missing:
+            self._owed[servo_id] = (max(horizon, self._owed.get(servo_id, (0.0, b""))[0]), wire)
         ids = ", ".join(str(i) for i in missing)
         who = f"ID {ids}" if len(missing) == 1 else f"IDs {ids}"
         window_ms = self.window(len(wire), STATUS_OVERHEAD) * 1000
@@ -676,7 +681,7 @@ class Bus:
                     for slot in reply.good_slots:
                         best[slot.servo_id] = slot.data
         missing = [i for i, _ in lengths if i not in best]
-        raise self._failure(packet, missing, corrupt, wire)
+        raise self._failure(packet, missing, corrupt, wire, None, [i for i, _ in lengths], self.window(len(wire), total, 1))
 
     def _collect_raw(self, deadline: float, out: List[Tuple[bytes, StatusPacket]]) -> List[BadFrame]:
         parser = StreamParser(max_length=4096)

@@ -64,3 +64,17 @@ def test_only_a_different_request_waits_out_a_failed_ones_late_reply(bench, monk
     with pytest.raises(NoReplyError):
         bus.ping(1 + 9)  # another ID owes nothing
     assert len(waits) == 1
+
+
+def test_after_a_failed_sync_read_every_id_asked_is_waited_for(bench):
+    """A retried Sync Read that fails may leave a late reply from an ID that did answer an earlier attempt."""
+    import pytest
+
+    from dxlcli.errors import NoReplyError
+
+    bus = Bus(open_port(f"sim://{bench}", 57600), "sim", retries=1, timeout_s=0.020)
+    with pytest.raises(NoReplyError):
+        bus.sync_read(132, 4, [1, 2, 9])  # 9: nobody
+    assert set(bus._owed) == {1, 2, 9}
+    bus.read(1, 132, 4)  # waits, then reads
+    assert set(bus._owed) == {2, 9}
