@@ -127,6 +127,8 @@ def main() -> int:
         print("| faults | scans | found all | found all, said unsure | missed, said unsure | none found (exit 3) | MISSED SILENTLY | phantoms | crashes | faults injected | s |")
         print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
         conditions = [(f"{kind} {p:.0%}", lab.SCAN_BENCH, _knobs(kind, p), scan_ids) for p in RATES for kind in ("drop", "corrupt", "noise", "all")]
+        conditions += [(f"{kind} {p:.0%}, --rounds 2", lab.SCAN_BENCH, dict(_knobs(kind, p), min_rounds=2), scan_ids)
+                       for p in (0.01, 0.05) for kind in ("drop", "all")]
         conditions.append(("silent ID 2 (not to be found)", lab.SCAN_BENCH, {"silent": 2}, scan_ids))
         conditions.append(("collision on ID 1 (must say unsure)", lab.COLLISION, {}, scan_ids))
         if args.scan_ids == "0-20":

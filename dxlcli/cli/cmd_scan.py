@@ -17,9 +17,11 @@ from dxlcli.cli.types import IdList
 @click.option("--ids", type=IdList(), default="0-252", show_default=True, help="IDs to look for, e.g. 1-20,30.")
 @click.option("--fast", "mode", flag_value="fast", help="Broadcast ping only, and stop listening as soon as the line goes quiet (assumes replies back to back).")
 @click.option("--thorough", "mode", flag_value="thorough", help="Also ping every ID one by one: finds servos that a collision hid.")
+@click.option("--rounds", "rounds_at_least", type=click.IntRange(1, 10), default=1, show_default=True, metavar="N",
+              help="Ask every rate at least N times: a reply lost without a trace must then be lost N times (one window per rate per round).")
 @link_options
 @output_options
-def scan(ports: Tuple[str, ...], bauds: str, ids: List[int], mode: Optional[str]) -> None:
+def scan(ports: Tuple[str, ...], bauds: str, ids: List[int], mode: Optional[str], rounds_at_least: int) -> None:
     """Find every servo: model, firmware, baud rate and port of each ID.
 
     One broadcast ping per baud rate (not 253 pings), listening long enough
@@ -48,7 +50,7 @@ def scan(ports: Tuple[str, ...], bauds: str, ids: List[int], mode: Optional[str]
             try:
                 rounds = 1 + (bus.retries if bus.retries else 0)
                 results.append(
-                    scan_bus(bus, rates, ids, mode=mode or "default", rounds=rounds, on_found=streamer.found, on_rate=lambda r, u=url: streamer.rate(u, r))
+                    scan_bus(bus, rates, ids, mode=mode or "default", rounds=rounds, min_rounds=rounds_at_least, on_found=streamer.found, on_rate=lambda r, u=url: streamer.rate(u, r))
                 )
             finally:
                 bus.close()

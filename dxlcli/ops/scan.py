@@ -149,6 +149,7 @@ def scan_bus(
     *,
     mode: str = "default",
     rounds: int = 1,
+    min_rounds: int = 1,
     on_found: Optional[Callable[[Found], None]] = None,
     on_rate: Optional[Callable[[int], None]] = None,
 ) -> ScanResult:
@@ -159,6 +160,8 @@ def scan_bus(
     ``rounds``: broadcasts allowed per rate (1 + retries). Above 1, garbage
     asks again at once, the line is tested where servos answered, and any
     loss seen asks every rate again (see the module's docstring).
+    ``min_rounds``: broadcasts every rate gets in any case (``dxl scan --rounds``):
+    a reply lost without a trace then needs to be lost that many times.
     """
     session = Session(bus)
     registry = get_registry()
@@ -171,7 +174,7 @@ def scan_bus(
         bus.set_baud(rate)
         report = reports[rate] = RateReport(rate)
         seen = seen_at[rate] = {}
-        _rounds(bus, report, seen, ids, mode, rounds, rescan=False)
+        _rounds(bus, report, seen, ids, mode, max(rounds, min_rounds), rescan=False, at_least=min_rounds)
         if mode == "thorough":
             _unicast_sweep(bus, report, seen, ids)
         if rounds > 1 and seen and mode != "fast":
@@ -196,10 +199,12 @@ def scan_bus(
     return result
 
 
-def _rounds(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Sequence[int], mode: str, budget: int, *, rescan: bool) -> None:
+def _rounds(
+    bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Sequence[int], mode: str, budget: int, *, rescan: bool, at_least: int = 1
+) -> None:
     """Broadcast up to ``budget`` times at the current rate; stop when nothing more is to be learnt.
 
-    First pass: ask again only when garbage hid a reply.
+    First pass: ask ``at_least`` times, and again only when garbage hid a reply.
     ``rescan``: ask ``budget`` times (the line is known to lose replies, so a
     round with nothing new proves little); a last round that still found a
     servo is unsure.
@@ -219,7 +224,7 @@ def _rounds(bus: Bus, report: RateReport, seen: Dict[int, PingReply], ids: Seque
         if rescan:
             if attempt == budget - 1 and new:
                 report.unsure = True  # the last round still found a servo: more may hide
-        elif not answer.bad:
+        elif not answer.bad and report.rounds >= at_least:
             return
 
 

@@ -209,8 +209,11 @@ class ScanTally:
     examples: List[str] = field(default_factory=list)
 
 
-def scan_trial(text: str, seed: int, ids: Sequence[int], rates: Sequence[int] = (57600, 1000000), *, expect: Optional[Dict[int, int]] = None, **knobs: Any) -> Tuple[str, int, str]:
-    """One scan as ``dxl scan`` runs it (rounds = 1 + retries); (verdict, faults injected, detail)."""
+def scan_trial(
+    text: str, seed: int, ids: Sequence[int], rates: Sequence[int] = (57600, 1000000), *,
+    expect: Optional[Dict[int, int]] = None, min_rounds: int = 1, **knobs: Any,
+) -> Tuple[str, int, str]:
+    """One scan as ``dxl scan [--rounds N]`` runs it (rounds = 1 + retries); (verdict, faults injected, detail)."""
     from dxlcli.ops.scan import scan_bus
 
     with bus_file(text) as path:
@@ -220,7 +223,7 @@ def scan_trial(text: str, seed: int, ids: Sequence[int], rates: Sequence[int] = 
         silent = set(bus.port.faults.silent)
         truth = expect if expect is not None else {s.servo_id: s.baud for s in sim.servos if s.servo_id in ids and s.servo_id not in silent and s.baud in rates}
         try:
-            result = scan_bus(bus, rates, ids, rounds=1 + bus.retries)
+            result = scan_bus(bus, rates, ids, rounds=1 + bus.retries, min_rounds=min_rounds)
         except Exception as error:  # scan reports what it found; it must not raise on noise
             return "crash", counter.injected, f"{type(error).__name__}: {error}"
         finally:

@@ -104,3 +104,12 @@ def test_rounds_needed_meets_the_miss_target(loss):
     k = rounds_needed(loss)
     assert loss**k <= MISS_TARGET * (1 + 1e-9)
     assert k == 2 or loss ** (k - 1) > MISS_TARGET
+
+
+def test_rounds_2_finds_a_lone_servo_whose_first_reply_left_no_trace():
+    bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)})  # no test ping fails: no evidence of loss
+    assert found(scan_bus(bus, RATES, IDS, rounds=3)) != BENCH  # the default cannot know
+    bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)})
+    result = scan_bus(bus, RATES, IDS, rounds=3, min_rounds=2)
+    assert found(result) == BENCH and result.rescanned  # found late: loss seen, so every rate asked again
+    assert bus.rounds[57600] >= 2
