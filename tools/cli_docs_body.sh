@@ -76,13 +76,21 @@ means the line loses replies: the scan warns ("the line ... loses replies
 that loss rate needs for a servo to have missed all of them with odds under
 1 in 10,000. `--retries N` caps the rounds at 1 + N (default 3); a rate that
 needed more, or whose last round still found a servo, is reported unsure,
-with the `--retries` to use. `--retries 0`: one round, no test. Results
-stream as they come; a progress bar runs on stderr on a terminal.
+with the `--retries` to use. `--retries 0`: one round, no test.
+
+The test cannot see a loss that happens only where no servo answered (a
+servo alone at its rate whose one reply was lost): on a line that loses 5 %
+of replies that happens in about 1 scan in 100 (docs/reliability.md).
+`--rounds 2` asks every rate twice whatever happens (one more window per
+rate), so such a reply must be lost twice; use it in scripts that must not
+miss a servo on a doubtful line. Results stream as they come; a progress bar
+runs on stderr on a terminal.
 
 Options: `--baud 57600,1M` or `all`, `--ids 1-20,30`, `--fast` (stop
 listening as soon as the line goes quiet: assumes replies back to back),
 `--thorough` (also ping every ID one by one: finds servos a collision hid),
-`--port` several times for several buses. Exit status 3 when nothing answers.
+`--rounds N` (ask every rate at least N times), `--port` several times for
+several buses. Exit status 3 when nothing answers.
 EOF
 run dxl scan --baud 57600,1M --ids 0-10
 run dxl scan --baud 57600,1M --ids 0-10 --json
