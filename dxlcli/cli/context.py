@@ -30,7 +30,7 @@ class AppContext:
         self.retries: Optional[int] = None
         self._bus: Any = None
         self._session: Any = None
-        self._received: Any = None  # --verbose: the parser of bytes received, across reads
+        self._traffic: Any = None  # --verbose: the decoder of the frames passing
         self._noted = set()
 
     # ------------------------------------------------------------ notes
@@ -91,26 +91,16 @@ class AppContext:
         return self._session
 
     def _show_traffic(self, direction: str, data: bytes) -> None:
-        """--verbose: every frame sent and received. Received bytes come in pieces (a header, then
-        the rest), so they go through one parser and each packet is shown once it is whole."""
-        from dxlcli.ops.frames import decode_stream, iter_entries
-        from dxlcli.protocol import StreamParser
+        """--verbose: every frame sent (>) and received (<), each packet once it is whole."""
+        if self._traffic is None:
+            from dxlcli.ops.frames import TrafficDecoder
 
+            self._traffic = TrafficDecoder()
         if direction == "tx":
-            self._flush_received()
-            self._show(">", decode_stream(data))
-            return
-        if self._received is None:
-            self._received = StreamParser(max_length=4096)
-        self._show("<", iter_entries(self._received.feed(data)))
-
-    def _flush_received(self) -> None:
-        """Show what arrived but never made a whole packet (a reply cut short)."""
-        from dxlcli.ops.frames import iter_entries
-
-        if self._received is not None:
-            self._show("<", iter_entries(self._received.close()))
-            self._received = None
+            self._show("<", self._traffic.flush())
+            self._show(">", self._traffic.sent(data))
+        else:
+            self._show("<", self._traffic.received(data))
 
     @staticmethod
     def _show(arrow: str, entries: Any) -> None:
@@ -119,7 +109,8 @@ class AppContext:
             click.echo(f"{arrow} {entry['raw']} :: {meaning}", err=True)
 
     def close(self) -> None:
-        self._flush_received()
+        if self._traffic is not None:
+            self._show("<", self._traffic.flush())
         if self._bus is not None:
             self._bus.close()
             self._bus = None

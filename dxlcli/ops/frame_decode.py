@@ -23,6 +23,7 @@ from dxlcli.protocol import (
     InstructionPacket,
     Packet,
     StatusPacket,
+    StreamParser,
     decode_fields,
     describe_error,
     hex_bytes,
@@ -319,3 +320,31 @@ def iter_entries(events: Iterable[Event], namer: Optional[ItemNamer] = None) -> 
 def entry_is_clean(entry: Entry) -> bool:
     """True for a packet that passed its CRC and decoded without a problem."""
     return entry["kind"] != "skipped" and entry["crc_ok"] and not entry.get("problem")
+
+
+class TrafficDecoder:
+    """``--verbose``: entries for the frames a Bus sends and receives, as they pass.
+
+    Received bytes come in pieces (a header, then the rest), so they go through
+    one parser and each packet is given once it is whole; whatever is left when
+    the next request goes out (a reply cut short) is given then.
+    """
+
+    def __init__(self) -> None:
+        self._received: Optional[StreamParser] = None
+
+    def sent(self, data: bytes) -> List[Entry]:
+        """The entries of a request (call ``flush`` first: what it gives was received before)."""
+        return decode_stream(data)
+
+    def received(self, data: bytes) -> List[Entry]:
+        if self._received is None:
+            self._received = StreamParser(max_length=4096)
+        return list(iter_entries(self._received.feed(data)))
+
+    def flush(self) -> List[Entry]:
+        if self._received is None:
+            return []
+        entries = list(iter_entries(self._received.close()))
+        self._received = None
+        return entries
