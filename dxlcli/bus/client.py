@@ -472,10 +472,10 @@ class Bus:
             received += chunk
 
     def _await_owed(self, ids: Iterable[int], wire: bytes) -> None:
-        """Before asking an ID whose last exchange failed in silence: wait until that exchange's reply,
-        if it was only late, has come; the input flush before the request then drops it, so it cannot
-        pass for the answer to this one (a read of another item of the same size would take it).
-        The same ping again needs no wait: a late answer to it says the same."""
+        """Before asking an ID that a failed exchange asked: wait until that exchange's reply, if it
+        was only late, has come; the input flush before the request then drops it, so it cannot pass
+        for the answer to this one (a read of another item of the same size would take it). The same
+        ping again needs no wait: a late answer to it says the same."""
         horizon = 0.0
         for servo_id in ids:
             owed = self._owed.pop(servo_id, None)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import List, Optional, Tuple
+from typing import Any, List, Optional, Tuple
 
 import click
 
@@ -71,7 +71,7 @@ def scan(ports: Tuple[str, ...], bauds: str, ids: List[int], mode: Optional[str]
         render.scan_summary(found, results)
 
 
-def scan_notes(result) -> list:
+def scan_notes(result: Any) -> List[str]:
     """Warnings a scan result calls for, one line each: what was seen, and what to do."""
     from dxlcli.ops.targets import format_baud
 
