@@ -304,66 +304,61 @@ def _place(servo: Any) -> Tuple[int, int]:
     return servo.servo_id, servo.baud
 
 
+def _change_run(seed: int, knobs: Dict[str, Any], change: Callable[[Session], Any]) -> Tuple[Any, Tuple[int, int], Tuple[int, int], int, Optional[str]]:
+    """``change(session)`` on ID 1 of THREE under faults: (outcome or DxlError, (ID, baud) before, after, faults injected, crash)."""
+    with bus_file(THREE) as path:
+        bus = connect(fault_url(path, seed, **knobs), 57600)
+        counter = FaultCounter(bus.port)
+        servo = next(s for s in bus.port.bus.servos if s.servo_id == 1)
+        before = _place(servo)
+        crash = None
+        try:
+            outcome: Any = change(Session(bus))
+        except DxlError as error:
+            outcome = error
+        except Exception as error:
+            outcome, crash = None, f"crash {type(error).__name__}: {error}"
+        finally:
+            bus.close()
+        return outcome, before, _place(servo), counter.injected, crash
+
+
+def _failed_change_verdict(before: Tuple[int, int], after: Tuple[int, int], claims: List[int], axis: int) -> str:
+    """A change that raised: untouched (nothing moved, any claim names the old place), reported (only
+    the ``axis`` coordinate, 0 ID or 1 baud, moved, and the message names where to), or unaccounted."""
+    other = 1 - axis
+    if after == before and all(c == before[axis] for c in claims):
+        return "untouched"
+    if after[other] == before[other] and claims and all(c == after[axis] for c in claims):
+        return "reported"
+    return "unaccounted"
+
+
 def set_id_run(seed: int, **knobs: Any) -> Tuple[str, int, str]:
     """``set_id(1 -> 7)`` under faults; (verdict, faults injected, detail)."""
     from dxlcli.ops.identity import set_id
 
-    with bus_file(THREE) as path:
-        bus = connect(fault_url(path, seed, **knobs), 57600)
-        counter = FaultCounter(bus.port)
-        sim = bus.port.bus
-        servo = next(s for s in sim.servos if s.servo_id == 1)
-        before = _place(servo)
-        try:
-            result = set_id(Session(bus), 1, 7)
-            outcome: Any = result
-        except DxlError as error:
-            outcome = error
-        except Exception as error:
-            return "crashes", counter.injected, f"seed {seed} {knobs}: crash {type(error).__name__}: {error}"
-        finally:
-            bus.close()
-        after = _place(servo)
+    outcome, before, after, injected, crash = _change_run(seed, knobs, lambda session: set_id(session, 1, 7))
+    if crash:
+        return "crashes", injected, f"seed {seed} {knobs}: {crash}"
     detail = f"seed {seed} {knobs}: servo {before} -> {after}: {outcome}"
     if isinstance(outcome, dict):
-        return ("verified" if outcome.get("verified") and after == (7, before[1]) else "unaccounted"), counter.injected, detail
-    claims = claimed_ids(str(outcome))
-    if after == before and all(c == before[0] for c in claims):
-        return "untouched", counter.injected, detail
-    if after[1] == before[1] and claims and all(c == after[0] for c in claims):
-        return "reported", counter.injected, detail
-    return "unaccounted", counter.injected, detail
+        return ("verified" if outcome.get("verified") and after == (7, before[1]) else "unaccounted"), injected, detail
+    return _failed_change_verdict(before, after, claimed_ids(str(outcome)), 0), injected, detail
 
 
 def set_baud_run(seed: int, **knobs: Any) -> Tuple[str, int, str]:
     """``set_baud([1], 1 Mbps)`` under faults; (verdict, faults injected, detail)."""
     from dxlcli.ops.identity import set_baud
 
-    with bus_file(THREE) as path:
-        bus = connect(fault_url(path, seed, **knobs), 57600)
-        counter = FaultCounter(bus.port)
-        sim = bus.port.bus
-        servo = next(s for s in sim.servos if s.servo_id == 1)
-        before = _place(servo)
-        try:
-            outcome: Any = set_baud(Session(bus), [1], 1000000)
-        except DxlError as error:
-            outcome = error
-        except Exception as error:
-            return "crashes", counter.injected, f"seed {seed} {knobs}: crash {type(error).__name__}: {error}"
-        finally:
-            bus.close()
-        after = _place(servo)
+    outcome, before, after, injected, crash = _change_run(seed, knobs, lambda session: set_baud(session, [1], 1000000))
+    if crash:
+        return "crashes", injected, f"seed {seed} {knobs}: {crash}"
     detail = f"seed {seed} {knobs}: servo {before} -> {after}: {outcome}"
     if isinstance(outcome, list):
         ok = outcome and outcome[0].get("verified") and after == (1, 1000000)
-        return ("verified" if ok else "unaccounted"), counter.injected, detail
-    claims = claimed_rates(str(outcome))
-    if after == before and all(c == before[1] for c in claims):
-        return "untouched", counter.injected, detail
-    if after[0] == before[0] and claims and all(c == after[1] for c in claims):
-        return "reported", counter.injected, detail
-    return "unaccounted", counter.injected, detail
+        return ("verified" if ok else "unaccounted"), injected, detail
+    return _failed_change_verdict(before, after, claimed_rates(str(outcome)), 1), injected, detail
 
 
 def apply_run(seed: int, **knobs: Any) -> Tuple[List[Tuple[str, str]], int]:
