@@ -167,6 +167,13 @@ class Bus:
         if self.on_traffic:
             self.on_traffic("tx", wire)
 
+    def _drop_input(self) -> None:
+        """Throw away what the port has received (late replies waited out)."""
+        try:
+            self.port.reset_input_buffer()
+        except Exception as error:
+            raise PortError(f"port {self.url} failed: {error}; is the adapter still plugged in?") from error
+
     def _final_events(self, parser: StreamParser) -> List[Any]:
         """The deadline has passed: take what already arrived, then end the stream.
 
@@ -287,7 +294,7 @@ class Bus:
                 return {i: got[i] for i in expected}
         missing = [i for i in expected if i not in got]
         whole = self.window(len(wire), sum(STATUS_OVERHEAD + n for n in reply_lengths.values()), len(expected))
-        raise self._failure(packet, missing, corrupt, wire, attempts, expected, whole)
+        raise self._failure(packet, missing, corrupt, wire, tries=attempts, asked=expected, window_s=whole)
 
     def _settle(self, starts: List[float]) -> None:
         """After a retry, the reply taken may be the late answer to the first attempt, with
@@ -298,10 +305,7 @@ class Bus:
         remaining = starts[-1] + lateness + MARGIN_S - time.monotonic()
         if remaining > 0:
             time.sleep(remaining)
-        try:
-            self.port.reset_input_buffer()
-        except Exception as error:
-            raise PortError(f"port {self.url} failed: {error}; is the adapter still plugged in?") from error
+        self._drop_input()
 
     def _exchange_one(self, packet: InstructionPacket, wire: bytes, servo_id: int, data_length: int, retries: Optional[int]) -> StatusPacket:
         """``exchange`` for one ID: the same windows, retries and errors, less work per reply."""
@@ -326,7 +330,7 @@ class Bus:
                 if attempt:
                     self._settle(starts)
                 return status
-        raise self._failure(packet, [servo_id], corrupt, wire, attempts, None, window)
+        raise self._failure(packet, [servo_id], corrupt, wire, tries=attempts, window_s=window)
 
     def _read_reply(self, servo_id: int, deadline: float, first: int = SHORTEST_PACKET) -> bytes:
         """The bytes the parser path would ask for first: ``first`` bytes (the shortest
@@ -486,17 +490,14 @@ class Bus:
             time.sleep(remaining)
 
     def _failure(
-        self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes,
+        self, packet: InstructionPacket, missing: List[int], corrupt: List[BadFrame], wire: bytes, *,
         tries: Optional[int] = None, asked: Optional[Sequence[int]] = None, window_s: Optional[float] = None,
     ) -> Exception:
         if corrupt:
             # bytes came and were bad: a servo is answering, and the last attempt's reply (or a
             # slow earlier one) may still be on its way; wait one window and drop it.
             time.sleep(self.window(len(wire), sum(STATUS_OVERHEAD for _ in missing), len(missing)))
-            try:
-                self.port.reset_input_buffer()
-            except Exception as error:
-                raise PortError(f"port {self.url} failed: {error}; is the adapter still plugged in?") from error
+            self._drop_input()
         # Whatever came, a reply that is late rather than lost (a slow link, a busy machine) may still
         # be on its way from any ID the last attempt asked, answered or not: the next request to one
         # of them waits for it (_await_owed), so it cannot pass for the answer to that request.
@@ -570,7 +571,7 @@ class Bus:
         start = time.monotonic()
         window_end = start + wire_time(len(wire), self.baud) + window_s
         self._write(wire)
-        parser = StreamParser(max_length=4096)
+        parser = StreamParser(max_length=MAX_REPLY_LENGTH)
         last_activity = start + wire_time(len(wire), self.baud)
         while True:
             now = time.monotonic()
@@ -681,10 +682,10 @@ class Bus:
                     for slot in reply.good_slots:
                         best[slot.servo_id] = slot.data
         missing = [i for i, _ in lengths if i not in best]
-        raise self._failure(packet, missing, corrupt, wire, None, [i for i, _ in lengths], self.window(len(wire), total, 1))
+        raise self._failure(packet, missing, corrupt, wire, asked=[i for i, _ in lengths], window_s=self.window(len(wire), total, 1))
 
     def _collect_raw(self, deadline: float, out: List[Tuple[bytes, StatusPacket]]) -> List[BadFrame]:
-        parser = StreamParser(max_length=4096)
+        parser = StreamParser(max_length=MAX_REPLY_LENGTH)
         bad: List[BadFrame] = []
         while not out:
             events = self._final_events(parser) if time.monotonic() >= deadline else self._read_events(parser, deadline)
