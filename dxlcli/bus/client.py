@@ -53,6 +53,7 @@ TIMEOUT_SLACK_S = 0.0002  # a read may end this much after (or before) the deadl
 PREPARED_MAX = 512  # encoded requests kept per Bus (a control loop reuses a handful)
 _monotonic = time.monotonic
 _new = object.__new__
+_PING = int(Instruction.PING)  # a plain int: comparing a byte with the IntEnum costs more on the hot path
 _PREFIX_CRC: Dict[int, int] = {}  # ID | total length << 8 -> CRC of a status packet's first 8 bytes
 
 Traffic = Callable[[str, bytes], None]  # ("tx" | "rx", bytes)
@@ -316,7 +317,7 @@ class Bus:
         window = self.window(len(wire), STATUS_OVERHEAD + data_length, 1)
         # a ping's status always has its 3 bytes: ask for all of it at once (one wake-up, not two);
         # other replies may be an 11-byte error status, so ask for no more than the shortest packet first
-        first = PING_REPLY_BYTES if wire[7] == Instruction.PING else SHORTEST_PACKET
+        first = PING_REPLY_BYTES if wire[7] == _PING else SHORTEST_PACKET
         starts: List[float] = []
         for attempt in range(attempts):
             starts.append(_monotonic())
@@ -347,7 +348,7 @@ class Bus:
                 remaining = deadline - _monotonic()
                 if remaining <= 0 and waiting < SHORTEST_PACKET:
                     return b""  # the parser path takes what is there at the deadline
-                _set_timeout(port, max(remaining, 0.0))
+                _set_timeout(port, remaining if remaining > 0 else 0.0)
                 waiting = first
             raw = port.read(waiting)
             if raw and traffic:
@@ -483,7 +484,7 @@ class Bus:
         horizon = 0.0
         for servo_id in ids:
             owed = self._owed.pop(servo_id, None)
-            if owed is not None and not (owed[1] == wire and wire[7] == Instruction.PING):
+            if owed is not None and not (owed[1] == wire and wire[7] == _PING):
                 horizon = max(horizon, owed[0])
         remaining = horizon - _monotonic()
         if remaining > 0:
