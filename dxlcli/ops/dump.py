@@ -105,14 +105,13 @@ def open_servo(session: Session, servo_id: int) -> Tuple[bytes, int]:
     """
     sent = 0
     for length in OPENING_READS:
+        sent += 1
         try:
             block = session.bus.read(servo_id, 0, length)
         except DeviceError as error:
-            sent += 1
             if error.error & 0x7F in REFUSED_READ_ERRORS:
                 continue
             raise
-        sent += 1
         model_number = int.from_bytes(block[0:2], "little")
         table = get_registry().by_number(model_number)
         firmware_item = table.role("firmware") if table else None

@@ -28,10 +28,12 @@ ADAPTER_SAFE_MAX = 4_500_000  # above this many USB adapters cannot follow (U2D2
 CONFIRM_TRIES = 8  # pings to find a servo after a change: a reply lost to noise must not lose the servo
 
 
-def _locate_id(session: Session, candidates: Sequence[int]) -> "Tuple[Optional[int], Optional[PingReply], Dict[int, int]]":
-    """Ping each candidate ID in turn, up to CONFIRM_TRIES rounds; (ID that answered, its reply, corrupt answers per ID)."""
+def _locate_id(
+    session: Session, candidates: Sequence[int], tries: int = CONFIRM_TRIES
+) -> "Tuple[Optional[int], Optional[PingReply], Dict[int, int]]":
+    """Ping each candidate ID in turn, up to ``tries`` rounds; (ID that answered, its reply, corrupt answers per ID)."""
     corrupt = {candidate: 0 for candidate in candidates}
-    for _ in range(CONFIRM_TRIES):
+    for _ in range(tries):
         for candidate in candidates:
             try:
                 reply = session.bus.probe(candidate, retries=0)
@@ -45,16 +47,8 @@ def _locate_id(session: Session, candidates: Sequence[int]) -> "Tuple[Optional[i
 
 def _answers_at(session: Session, servo_id: int, tries: int = CONFIRM_TRIES) -> "Tuple[Optional[PingReply], int]":
     """Ping ``servo_id`` at the current rate until it answers cleanly; (reply or None, corrupt answers)."""
-    corrupt = 0
-    for _ in range(tries):
-        try:
-            reply = session.bus.probe(servo_id, retries=0)
-        except CommunicationError:
-            corrupt += 1
-            continue
-        if reply is not None:
-            return reply, corrupt
-    return None, corrupt
+    _, reply, corrupt = _locate_id(session, [servo_id], tries)
+    return reply, corrupt[servo_id]
 
 
 def taken_ids(session: Session) -> Dict[int, PingReply]:
