@@ -80,16 +80,6 @@ def _field_lines(fields: Dict[str, Any]) -> List[str]:
     return lines
 
 
-def frame_entries(entries: Iterable[Dict[str, Any]]) -> None:
-    """Each frame as a block: headline `raw :: meaning`, then its parts (streams: printed as they come)."""
-    first = True
-    for entry in entries:
-        if not first:
-            click.echo()
-        first = False
-        frame_entry(entry)
-
-
 # ---------------------------------------------------------------- bus commands
 def id_ranges(ids: Sequence[int]) -> str:
     """[0, 1, 2, 5, 7, 8] -> '0-2,5,7-8'."""
@@ -298,12 +288,6 @@ def _when(entry: Dict[str, Any]) -> str:
 
 def _ids_text(ids: Sequence[int]) -> str:
     return ("ID " if len(ids) == 1 else "IDs ") + ", ".join(str(i) for i in ids)
-
-
-def frame_entry(entry: Dict[str, Any]) -> None:
-    """One frame's block (see frame_entries)."""
-    lines = frame_entry_lines(entry)
-    click.echo("\n".join(lines))
 
 
 def frame_entry_lines(entry: Dict[str, Any]) -> List[str]:
