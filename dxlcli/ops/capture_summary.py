@@ -253,7 +253,7 @@ class CaptureSummary:
         }
         by_instruction: Counter = Counter()
         for (servo_id, code), count in self._sent.items():
-            key = _instruction(code)
+            key = instruction_key(code)
             per = per_id[servo_id]
             per["instructions"] += count
             per["by_instruction"][key] += count
@@ -309,16 +309,6 @@ def _latency(histogram: Optional[Counter]) -> Optional[Dict[str, Any]]:
         "median": _median(histogram) / 1e6,
         "max": max(histogram) / 1e6,
     }
-
-
-_KEYS: Dict[int, str] = {}
-
-
-def _instruction(code: int) -> str:
-    key = _KEYS.get(code)
-    if key is None:
-        key = _KEYS[code] = instruction_key(code)
-    return key
 
 
 # ---------------------------------------------------------------- one decode run

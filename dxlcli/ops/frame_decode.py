@@ -41,16 +41,6 @@ from dxlcli.ops.frame_build import Entry, ItemNamer
 # fields (describe), and learns models from ping replies (learn).
 
 
-def _key(code: int) -> str:
-    key = _KEYS.get(code)
-    if key is None:
-        key = _KEYS[code] = instruction_key(code)
-    return key
-
-
-_KEYS: Dict[int, str] = {}
-
-
 def _label(address: int, length: int, servo_id: int, namer: Optional[ItemNamer], part: Optional[Dict[str, Any]] = None) -> str:
     """"Goal Position (116)", or "address 116"; ``part`` holds the name when _decorate found it."""
     if part is not None and hasattr(namer, "describe"):
@@ -211,7 +201,7 @@ def _frame_entry(frame: Frame, request: Optional[InstructionPacket], namer: Opti
         "offset": frame.offset,
         "time": time,
         "id": packet.servo_id,
-        "instruction": _key(packet.instruction),
+        "instruction": instruction_key(packet.instruction),
         "instruction_code": int(packet.instruction),
         "params": packet.params.hex(" ").upper(),
         "crc_ok": True,
@@ -236,7 +226,7 @@ def _bad_entry(bad: BadFrame, time: Optional[float]) -> Entry:
             "offset": bad.offset,
             "time": time,
             "id": bad.servo_id,
-            "instruction": _key(bad.instruction),
+            "instruction": instruction_key(bad.instruction),
             "instruction_code": bad.instruction,
             "params": None,
             "crc_ok": False,

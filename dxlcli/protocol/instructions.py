@@ -113,12 +113,20 @@ def instruction_title(code: int) -> str:
     return info.title if info else f"Unknown 0x{code:02X}"
 
 
+_KEYS: Dict[int, str] = {}  # code -> key: a capture decoder asks once per packet
+
+
 def instruction_key(code: int) -> str:
     """snake_case name used in JSON: "sync_read"; "unknown_0x42" otherwise."""
-    try:
-        return Instruction(code).name.lower()
-    except ValueError:
-        return f"unknown_0x{code:02x}"
+    key = _KEYS.get(code)
+    if key is None:
+        try:
+            key = Instruction(code).name.lower()
+        except ValueError:
+            key = f"unknown_0x{code:02x}"
+        if len(_KEYS) < 256:
+            _KEYS[code] = key
+    return key
 
 
 def error_name(error: int) -> Optional[str]:
