@@ -17,8 +17,8 @@ budget) vs the SDK (target <= 0.9x); ``--ids 1-20`` (<= 0.15x); ``--fast``
 under ``back-to-back`` (<= 0.3x); that the default scan finds all 3 servos
 under every stagger model; and dxlcli's overhead above the waiting it
 declares necessary, sum over rates of broadcast_window(max ID, rate,
-latency) + the ping's wire time, plus the test pings at the rates where
-servos answer (see declared_s), vs the wall time measured (<= 10%).
+latency) + the ping's wire time, plus the line test's plan (see
+declared_s), vs the wall time measured (<= 10%).
 """
 
 from __future__ import annotations
@@ -73,17 +73,15 @@ def sdk_scan(stagger: str) -> Tuple[float, Set[Tuple[int, int]]]:
 
 
 def declared_s(max_id: int) -> float:
-    """What dxlcli says a scan must wait: each rate's broadcast window and the ping's own wire time, plus,
-    at each rate where servos answer, its test pings (request and reply on the wire, the servo's return delay)."""
+    """What dxlcli says a scan must wait: each rate's broadcast window and the ping's own wire time, plus
+    what its line test plan costs for servos at these rates (test pings, or a second round and fewer pings)."""
     from dxlcli.bus import wire_time
-    from dxlcli.bus.client import DEFAULT_RETURN_DELAY_S
-    from dxlcli.ops.scan import broadcast_window, probe_count
+    from dxlcli.ops.scan import broadcast_window, line_test_plan
 
     latency = 0.0  # sim:// without latency= declares none
     windows = sum(broadcast_window(max_id, baud, latency) + wire_time(10, baud) for baud in SDK_RATES)
-    probes = sum(probe_count(baud, latency, max_id) * (wire_time(10 + 14, baud) + DEFAULT_RETURN_DELAY_S)
-                 for baud in {b for _, b in EXPECTED})
-    return windows + probes
+    plan = line_test_plan(sorted({b for _, b in EXPECTED}), SDK_RATES, max_id, latency, rounds_done=1, rounds_allowed=3)
+    return windows + plan.cost_s
 
 
 def main() -> None:

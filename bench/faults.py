@@ -132,8 +132,11 @@ def main() -> int:
         conditions.append(("silent ID 2 (not to be found)", lab.SCAN_BENCH, {"silent": 2}, scan_ids))
         conditions.append(("collision on ID 1 (must say unsure)", lab.COLLISION, {}, scan_ids))
         if args.scan_ids == "0-20":
+            # IDs 0-20: a second round is the cheaper line test plan; IDs 0-100: one round and 459 test pings
+            conditions += [(f"{kind} {p:.0%}, IDs 0-100", lab.SCAN_BENCH, _knobs(kind, p), list(range(101)))
+                           for p in (0.01, 0.05) for kind in ("drop", "all")]
             conditions.append(("all 5%, IDs 0-252", lab.SCAN_BENCH, _knobs("all", 0.05), list(range(253))))
-        jobs = [(name, text, knobs, ids, args.trials if len(ids) < 100 else max(1, args.trials // 10), args.seed + i) for i, (name, text, knobs, ids) in enumerate(conditions)]
+        jobs = [(name, text, knobs, ids, args.trials if len(ids) < 200 else max(1, args.trials // 10), args.seed + i) for i, (name, text, knobs, ids) in enumerate(conditions)]
         examples = []
         for name, knobs, tally, seconds, _ in _map(_scan_job, jobs, args.jobs):
             print(f"| {name} | {tally.trials} | {tally.found_all} | {tally.found_all_unsure} | {tally.missed_unsure} | {tally.found_none} | {tally.missed_silently} | {tally.phantoms} | {tally.crashes} | {tally.faults:,} | {seconds:.0f} |")

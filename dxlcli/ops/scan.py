@@ -7,13 +7,20 @@ come back to back and stops when the line goes quiet. ``thorough`` also pings
 every remaining ID one by one, which finds servos a collision hid.
 
 A reply lost without a trace (the servo never heard the ping) looks exactly
-like an empty rate, so with retries (``rounds`` > 1) the scan tests the line:
-at every rate where servos answered it pings them one by one, 64 to 256
-times (cheap next to a second window). Any sign of loss there, garbage, or a
-servo answering twice sends the scan round every rate again: as many rounds
-as the loss measured says are needed for a servo to be unlikely (MISS_TARGET)
-to have missed all of them. Where ``rounds`` does not allow that many, or the
-last round still found a servo, the rate is reported unsure.
+like an empty rate. With retries (``rounds`` > 1) the scan therefore bounds
+the odds of that: a servo is missed silently only if its reply was lost in
+every round *and* every test ping (a unicast ping to a servo already found)
+got through, p**R * (1-p)**T for loss p, R rounds and T test pings. After the
+first pass the scan takes the cheaper of two plans that each keep those odds
+under MISS_TARGET for any loss from LOSS_FLOOR up (``line_test_plan``): one
+round and about 460 test pings, or a second round at every rate and about 70
+(long scans of few IDs, or slow rates, pick the second). Most test pings go
+where they are cheapest, the fastest rate with servos; every other such rate
+gets a few, in case the loss is its own. Any sign of loss there, garbage, or
+a servo answering twice sends the scan round every rate again: as many rounds
+as the loss measured says are needed (``rounds_needed``). Where ``rounds``
+does not allow that many, or the last round still found a servo, the rate is
+reported unsure.
 """
 
 from __future__ import annotations
@@ -31,10 +38,9 @@ PING_REPLY_BYTES = 14
 MAX_RETURN_DELAY_S = 254 * 2e-6  # Return Delay Time at its maximum (X series: 2 us a unit)
 ROBOTIS_SLOT_S = 0.003  # the per-ID budget ROBOTIS' SDK allows a broadcast-ping reply
 MARGIN_S = 0.003
-PROBES_MIN = 64  # unicast pings that test the line at a rate where servos answered
-PROBES_MAX = 256
-PROBE_SHARE = 0.1  # ... or more where they are cheap: up to a tenth of that rate's broadcast window
-MISS_TARGET = 1e-4  # on a lossy line, ask each rate until a servo is this unlikely to have missed every round
+MISS_TARGET = 1e-4  # odds of a servo missed without a warning, the scan's bound
+LOSS_FLOOR = 0.01  # the bound holds for every loss from 1 % up (below, one round's odds are at most the loss itself)
+PROBES_EACH_RATE = 16  # test pings at each rate with servos besides the cheapest, in case loss is that rate's own
 
 
 @dataclass
@@ -85,6 +91,7 @@ class ScanResult:
     rescanned: bool = False  # the line showed loss, so every rate was asked again
     loss: float = 0.0  # estimated share of exchanges lost (0 when no loss was seen)
     rounds_needed: int = 1
+    plan: Optional["LinePlan"] = None  # how the line was tested (None: --retries 0 or --fast)
 
     @property
     def unsure(self) -> bool:
@@ -128,11 +135,60 @@ def rounds_needed(loss: float) -> int:
     return max(2, math.ceil(math.log(MISS_TARGET) / math.log(loss)))
 
 
-def probe_count(baud: int, latency_s: float, max_id: int = 252) -> int:
-    """How many unicast pings test the line at a rate where servos answered."""
-    round_trip = wire_time(10 + PING_REPLY_BYTES, baud) + MAX_RETURN_DELAY_S + latency_s
-    affordable = int(PROBE_SHARE * broadcast_window(max_id, baud, latency_s) / round_trip)
-    return max(PROBES_MIN, min(PROBES_MAX, affordable))
+def silent_miss_odds(rounds: int, test_pings: int, loss: float) -> float:
+    """Odds that a servo's reply is lost in every round while every test ping gets through."""
+    return loss**rounds * (1 - loss) ** test_pings
+
+
+def worst_silent_miss(rounds: int, test_pings: int) -> float:
+    """silent_miss_odds at its worst over every loss from LOSS_FLOOR up (its peak is at R/(R+T))."""
+    return silent_miss_odds(rounds, test_pings, max(LOSS_FLOOR, rounds / (rounds + test_pings)))
+
+
+def pings_needed(rounds: int) -> int:
+    """Fewest clean test pings after which ``rounds`` rounds keep worst_silent_miss under MISS_TARGET."""
+    pings = 0
+    while worst_silent_miss(rounds, pings) > MISS_TARGET:
+        pings += 1
+    return pings
+
+
+def ping_round_trip(baud: int, latency_s: float) -> float:
+    """One unicast ping and its reply: both on the wire, the longest return delay, the adapter's latency."""
+    return wire_time(10 + PING_REPLY_BYTES, baud) + MAX_RETURN_DELAY_S + latency_s
+
+
+@dataclass
+class LinePlan:
+    probes: Dict[int, int]  # rate -> test pings there
+    extra_round: bool  # a second broadcast round at every rate
+    cost_s: float  # what the plan adds to the scan
+
+
+def line_test_plan(servo_rates: Sequence[int], rates: Sequence[int], max_id: int, latency_s: float, rounds_done: int, rounds_allowed: int) -> LinePlan:
+    """The cheaper way, after the first pass, to keep a silent miss under MISS_TARGET (see the module's docstring).
+
+    ``servo_rates``: where servos answered (test pings need one); ``rounds_done``:
+    rounds every rate has had; ``rounds_allowed``: 1 + retries.
+    """
+    if not servo_rates:
+        return LinePlan({}, False, 0.0)
+    cheapest = min(servo_rates, key=lambda r: ping_round_trip(r, latency_s))
+
+    def probes_for(rounds: int) -> Dict[int, int]:
+        others = {rate: PROBES_EACH_RATE for rate in servo_rates if rate != cheapest}
+        others[cheapest] = max(PROBES_EACH_RATE, pings_needed(rounds) - PROBES_EACH_RATE * (len(others)))
+        return others
+
+    def cost(probes: Dict[int, int]) -> float:
+        return sum(n * ping_round_trip(rate, latency_s) for rate, n in probes.items())
+
+    plans = [LinePlan(probes_for(rounds_done), False, 0.0)]
+    if rounds_done + 1 <= rounds_allowed:
+        plans.append(LinePlan(probes_for(rounds_done + 1), True, sum(broadcast_window(max_id, rate, latency_s) + wire_time(10, rate) for rate in rates)))
+    for plan in plans:
+        plan.cost_s += cost(plan.probes)
+    return min(plans, key=lambda plan: plan.cost_s)
 
 
 def _broadcast(bus: Bus, ids: Sequence[int], fast: bool) -> BroadcastResult:
@@ -177,9 +233,22 @@ def scan_bus(
         _rounds(bus, report, seen, ids, mode, max(rounds, min_rounds), rescan=False, at_least=min_rounds)
         if mode == "thorough":
             _unicast_sweep(bus, report, seen, ids)
-        if rounds > 1 and seen and mode != "fast":
-            _test_line(bus, report, seen, max(ids))
         _emit(report, seen, result, session, registry, bus, on_found)
+    if rounds > 1 and mode != "fast":
+        asked = min(r.rounds for r in reports.values()) + (1 if mode == "thorough" else 0)  # the sweep asks each ID once more
+        plan = result.plan = line_test_plan([r for r in rates if seen_at[r]], rates, max(ids), bus.latency_s, asked, max(rounds, min_rounds))
+        for rate, count in plan.probes.items():
+            bus.set_baud(rate)
+            _test_line(bus, reports[rate], seen_at[rate], count)
+        if plan.extra_round and not any(r.lossy for r in reports.values()):
+            for rate in rates:
+                report, seen = reports[rate], seen_at[rate]
+                if set(seen) >= set(ids):
+                    continue
+                bus.set_baud(rate)
+                before = set(seen)
+                _rounds(bus, report, seen, ids, mode, 1, rescan=False, at_least=0)
+                _emit(report, {i: seen[i] for i in sorted(set(seen) - before)}, result, session, registry, bus, on_found)
     if rounds > 1 and mode != "fast" and any(r.lossy for r in reports.values()):
         result.rescanned = True
         result.loss = loss_estimate(list(reports.values()))
@@ -228,10 +297,10 @@ def _rounds(
             return
 
 
-def _test_line(bus: Bus, report: RateReport, seen: Dict[int, PingReply], max_id: int) -> None:
-    """Ping the servos found here one by one: any failure is evidence of loss, and the count measures it."""
+def _test_line(bus: Bus, report: RateReport, seen: Dict[int, PingReply], count: int) -> None:
+    """Ping the servos found here ``count`` times in turn: any failure is evidence of loss, and the count measures it."""
     order = sorted(seen)
-    for n in range(probe_count(bus.baud, bus.latency_s, max_id)):
+    for n in range(count):
         report.probes += 1
         try:
             reply = bus.probe(order[n % len(order)], retries=0)

@@ -7,7 +7,18 @@ from typing import Dict, Set
 import pytest
 
 from dxlcli.bus import BroadcastResult, PingReply
-from dxlcli.ops.scan import MISS_TARGET, probe_count, rounds_needed, scan_bus
+from hypothesis import given, strategies as st
+
+from dxlcli.ops.scan import (
+    LOSS_FLOOR,
+    MISS_TARGET,
+    PROBES_EACH_RATE,
+    line_test_plan,
+    rounds_needed,
+    scan_bus,
+    silent_miss_odds,
+    pings_needed,
+)
 
 XM430 = 1020
 
@@ -45,7 +56,9 @@ class ScriptedBus:
 
 
 RATES = [57600, 1000000]
-IDS = list(range(21))
+FEW_IDS = list(range(21))  # short windows: a second round is cheaper than 460 test pings
+ALL_IDS = list(range(253))  # long windows: the test pings are cheaper
+SEVEN_RATES = [9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000]
 BENCH = {1: 57600, 2: 57600, 3: 57600, 4: 1000000}
 
 
@@ -53,40 +66,69 @@ def found(result) -> Dict[int, int]:
     return {f.servo_id: f.baud for f in result.found}
 
 
-def test_clean_line_one_round_per_rate_and_the_line_tested():
+def test_clean_line_few_ids_gets_a_second_round_and_a_short_line_test():
     bus = ScriptedBus(BENCH)
-    result = scan_bus(bus, RATES, IDS, rounds=3)
+    result = scan_bus(bus, RATES, FEW_IDS, rounds=3)
+    assert found(result) == BENCH and not result.rescanned and not result.unsure
+    assert result.plan.extra_round and bus.rounds == {57600: 2, 1000000: 2}
+    assert bus.probes == pings_needed(2) == sum(r.probes for r in result.rates)
+    assert result.rates[0].probes == PROBES_EACH_RATE  # the rest at 1 Mbps, where a ping costs least
+
+
+def test_clean_line_all_ids_gets_one_round_and_the_long_line_test_at_the_fastest_rate():
+    bus = ScriptedBus(BENCH)
+    result = scan_bus(bus, SEVEN_RATES, ALL_IDS, rounds=3)
+    assert found(result) == BENCH and not result.rescanned and not result.unsure
+    assert not result.plan.extra_round and set(bus.rounds.values()) == {1}
+    assert bus.probes == pings_needed(1)
+    by_rate = {r.baud: r.probes for r in result.rates}
+    assert by_rate[57600] == PROBES_EACH_RATE and by_rate[1000000] == pings_needed(1) - PROBES_EACH_RATE
+    assert not any(by_rate[r] for r in SEVEN_RATES if r not in (57600, 1000000))  # no servo there to ping
+
+
+def test_a_lone_servos_lost_reply_is_found_by_the_second_round_when_that_is_the_plan():
+    bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)})  # no test ping fails: no evidence of loss
+    result = scan_bus(bus, RATES, FEW_IDS, rounds=3)
     assert found(result) == BENCH
-    assert bus.rounds == {57600: 1, 1000000: 1} and not result.rescanned and not result.unsure
-    assert bus.probes == probe_count(57600, 0.0, 20) + probe_count(1000000, 0.0, 20)
-    assert all(r.probes >= 64 for r in result.rates)
+    assert result.rates[1].found_late == [4] and result.rescanned  # found late is loss: every rate asked again
+    assert bus.rounds[57600] >= 3
 
 
 def test_a_lone_servos_lost_reply_is_found_when_a_test_ping_fails():
     bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)}, fail_probes={5})
-    result = scan_bus(bus, RATES, IDS, rounds=3)
+    result = scan_bus(bus, SEVEN_RATES, ALL_IDS, rounds=3)
     assert found(result) == BENCH
-    assert result.rescanned and result.rates[1].found_late == [4]
-    assert bus.rounds[57600] >= 2 and bus.rounds[1000000] >= 2
+    assert result.rescanned and result.rates[3].found_late == [4]
+    assert all(bus.rounds[r] >= 2 for r in SEVEN_RATES)
+
+
+def test_the_residual_a_lost_reply_with_every_test_ping_clean_and_one_round():
+    # The case the bound is about: odds p * (1-p)**459, under MISS_TARGET for any loss from 1 %.
+    bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)})
+    result = scan_bus(bus, SEVEN_RATES, ALL_IDS, rounds=3)
+    assert not result.plan.extra_round and found(result) == {1: 57600, 2: 57600, 3: 57600}
+    bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)})
+    result = scan_bus(bus, SEVEN_RATES, ALL_IDS, rounds=3, min_rounds=2)  # dxl scan --rounds 2
+    assert found(result) == BENCH and result.rates[3].found_late == [4]
+    assert bus.probes == pings_needed(2)  # two rounds done: the shorter test suffices
 
 
 def test_without_retries_there_is_no_test_and_the_lost_servo_is_missed():
     bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)}, fail_probes={5})
-    result = scan_bus(bus, RATES, IDS, rounds=1)
+    result = scan_bus(bus, RATES, FEW_IDS, rounds=1)
     assert found(result) == {1: 57600, 2: 57600, 3: 57600}
-    assert bus.probes == 0 and bus.rounds == {57600: 1, 1000000: 1}
+    assert bus.probes == 0 and bus.rounds == {57600: 1, 1000000: 1} and result.plan is None
 
 
 def test_a_servo_missing_from_the_first_round_counts_as_loss():
-    # only servos already found are tested, so ID 2 shows up in the rescan a failed test ping starts
-    bus = ScriptedBus(BENCH, lose_broadcast={(57600, 1, 2)}, fail_probes={0})
-    result = scan_bus(bus, RATES, IDS, rounds=3)
-    assert found(result) == BENCH and 2 in result.rates[0].found_late
+    bus = ScriptedBus(BENCH, lose_broadcast={(57600, 1, 2)})
+    result = scan_bus(bus, SEVEN_RATES, ALL_IDS, rounds=3, min_rounds=2)
+    assert found(result) == BENCH and 2 in result.rates[1].found_late and result.rescanned
 
 
 def test_a_very_lossy_line_needs_more_rounds_than_retries_allow_so_it_is_unsure():
-    bus = ScriptedBus(BENCH, fail_probes=set(range(0, 400, 2)))  # half the test pings fail
-    result = scan_bus(bus, RATES, IDS, rounds=3)
+    bus = ScriptedBus(BENCH, fail_probes=set(range(0, 600, 2)))  # half the test pings fail
+    result = scan_bus(bus, RATES, FEW_IDS, rounds=3)
     assert result.rescanned and result.loss > 0.3
     assert result.rounds_needed > 3 and result.unsure
     assert bus.rounds == {57600: 3, 1000000: 3}
@@ -94,7 +136,7 @@ def test_a_very_lossy_line_needs_more_rounds_than_retries_allow_so_it_is_unsure(
 
 def test_enough_retries_for_the_measured_loss_is_not_unsure():
     bus = ScriptedBus(BENCH, fail_probes={3})
-    result = scan_bus(bus, RATES, IDS, rounds=10)
+    result = scan_bus(bus, RATES, FEW_IDS, rounds=10)
     assert result.rescanned and not result.unsure
     assert bus.rounds[57600] == bus.rounds[1000000] == result.rounds_needed
 
@@ -106,10 +148,27 @@ def test_rounds_needed_meets_the_miss_target(loss):
     assert k == 2 or loss ** (k - 1) > MISS_TARGET
 
 
-def test_rounds_2_finds_a_lone_servo_whose_first_reply_left_no_trace():
-    bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)})  # no test ping fails: no evidence of loss
-    assert found(scan_bus(bus, RATES, IDS, rounds=3)) != BENCH  # the default cannot know
-    bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)})
-    result = scan_bus(bus, RATES, IDS, rounds=3, min_rounds=2)
-    assert found(result) == BENCH and result.rescanned  # found late: loss seen, so every rate asked again
-    assert bus.rounds[57600] >= 2
+@given(rounds=st.integers(1, 4), loss=st.floats(LOSS_FLOOR, 1.0))
+def test_the_test_pings_needed_bound_a_silent_miss_at_every_loss_from_the_floor(rounds, loss):
+    assert silent_miss_odds(rounds, pings_needed(rounds), loss) <= MISS_TARGET
+
+
+@pytest.mark.parametrize("rounds", [1, 2, 3])
+def test_one_test_ping_fewer_would_break_the_bound_somewhere(rounds):
+    fewer = pings_needed(rounds) - 1
+    losses = [LOSS_FLOOR + i / 10000 for i in range(9900)]
+    assert max(silent_miss_odds(rounds, fewer, p) for p in losses) > MISS_TARGET
+
+
+def test_the_plan_takes_a_second_round_only_where_it_costs_less_than_the_pings_it_saves():
+    # one rate: a second window at 57600 (~0.76 s) beats ~386 more pings there (~1.8 s)
+    one_rate = line_test_plan([57600], [57600], 252, 0.0, 1, 3)
+    assert one_rate.extra_round and one_rate.probes == {57600: pings_needed(2)}
+    # seven rates: seven more windows (~8.5 s) do not
+    seven = line_test_plan([57600], SEVEN_RATES, 252, 0.0, 1, 3)
+    assert not seven.extra_round and seven.probes == {57600: pings_needed(1)}
+    assert seven.cost_s > one_rate.cost_s
+    # retries 1 allows two rounds; rounds already done need no extra one
+    assert not line_test_plan([57600], [57600], 252, 0.0, 2, 3).extra_round
+    assert not line_test_plan([57600], [57600], 252, 0.0, 1, 1).extra_round
+    assert line_test_plan([], SEVEN_RATES, 252, 0.0, 1, 3).probes == {}
