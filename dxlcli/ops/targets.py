@@ -1,40 +1,21 @@
 """Parsing what users type for IDs and baud rates: ``1-20,30``, ``all``, ``1M``, ``4.5M``.
 
-Plain functions, shared by the CLI and by plan files. Imports errors only.
+Plain functions, shared by the CLI and by plan files. Imports errors and
+protocol.rates only (the simulator parses rates with the same function).
 """
 
 from __future__ import annotations
 
-import re
 from typing import List, Optional
 
 from dxlcli.errors import InputError
+from dxlcli.protocol.rates import parse_baud  # noqa: F401  (re-exported: plans, the CLI and library users take it from here)
 
 # Every rate some DYNAMIXEL family's Baud Rate table offers.
 DYNAMIXEL_RATES = (9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000, 6000000, 10500000)
 # The X series' table, factory default first, then the rates people use most.
 X_SERIES_SCAN_ORDER = (57600, 1000000, 115200, 2000000, 3000000, 4000000, 4500000, 9600)
 MAX_ID = 252
-
-_RATE = re.compile(r"^\s*(\d+(?:\.\d+)?)\s*([kKmM]?)(?:bps)?\s*$")
-
-
-def parse_baud(text: str) -> int:
-    """``57600``, ``57.6k``, ``1M``, ``1000000``, ``4.5M`` -> bps.
-
-    Raises:
-        InputError: not a rate.
-    """
-    if len(str(text)) > 32:
-        raise InputError(f"baud rate {str(text)[:20]!r}... is too long to be a rate; use e.g. 57600, 1M or 4.5M")
-    match = _RATE.match(str(text))
-    if not match:
-        raise InputError(f"baud rate {text!r} is not a number; use e.g. 57600, 1M or 4.5M")
-    number, suffix = float(match.group(1)), match.group(2).lower()
-    rate = number * {"": 1, "k": 1_000, "m": 1_000_000}[suffix]
-    if rate != int(rate) or rate <= 0:
-        raise InputError(f"baud rate {text!r} is not a whole number of bps")
-    return int(rate)
 
 
 def parse_bauds(text: str) -> List[int]:

@@ -11,11 +11,11 @@ Imports protocol, registry, errors and the rest of sim; never serial.
 
 from __future__ import annotations
 
-import math
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.errors import InputError
+from dxlcli.protocol.rates import parse_baud
 from dxlcli.registry import check_range, get_registry
 from dxlcli.sim.servo import SimServo
 from dxlcli.sim.world import Protocol1Device, SimBus
@@ -157,24 +157,13 @@ def parse_servo_spec(spec: str) -> Dict[str, Any]:
         raise InputError(f"bad --servo {spec!r}: ID {head.strip()!r} is not a number; {form}") from None
     entry: Dict[str, Any] = {"id": servo_id, "model": model.strip()}
     if at:
-        entry["baud"] = _parse_rate(baud_text.strip(), spec, form)
+        try:
+            entry["baud"] = parse_baud(baud_text)
+        except InputError as error:
+            raise InputError(f"bad --servo {spec!r}: {error}") from None
     else:
         entry["baud"] = 57600
     return entry
-
-
-def _parse_rate(text: str, spec: str, form: str) -> int:
-    scale = 1
-    if text[-1:].lower() in ("k", "m"):
-        scale = 1000 if text[-1].lower() == "k" else 1000000
-        text = text[:-1]
-    try:
-        rate = float(text) * scale
-    except ValueError:
-        raise InputError(f"bad --servo {spec!r}: baud {text!r} is not a number; {form}") from None
-    if not math.isfinite(rate) or rate <= 0 or rate != int(rate):
-        raise InputError(f"bad --servo {spec!r}: baud must be a positive whole number of bps; {form}")
-    return int(rate)
 
 
 def init_bus_file(
