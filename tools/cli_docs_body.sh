@@ -67,24 +67,36 @@ by default. Each rate is listened to long enough for the slowest reply
 spacing firmware is known to use (see [performance.md](performance.md)); the
 window ends early once every ID asked for has answered.
 
-A reply lost on the line (the servo never heard the ping) leaves no trace,
-so the scan tests the line: at each rate where servos answered it pings them
-one by one 64 to 256 times, which costs far less than a second window. Any
-failed test ping, any bytes that form no packet, or a servo answering twice
-means the line loses replies: the scan warns ("the line ... loses replies
-... about 8% of exchanges"), then asks every rate again, as many rounds as
-that loss rate needs for a servo to have missed all of them with odds under
-1 in 10,000. `--retries N` caps the rounds at 1 + N (default 3); a rate that
-needed more, or whose last round still found a servo, is reported unsure,
-with the `--retries` to use. `--retries 0`: one round, no test.
+A reply lost on the line (the servo never heard the ping) leaves no trace:
+a servo alone at its rate looks exactly like an empty rate. So after the
+first pass the scan tests the line where servos answered. A servo is missed
+without a warning only if its reply was lost in every round *and* every
+test ping got through; the scan keeps those odds under 1 in 10,000 for any
+loss from 1 % up, by the cheaper of two plans:
 
-The test cannot see a loss that happens only where no servo answered (a
-servo alone at its rate whose one reply was lost): on a line that loses 5 %
-of replies that happens in about 1 scan in 100 (docs/reliability.md).
-`--rounds 2` asks every rate twice whatever happens (one more window per
-rate), so such a reply must be lost twice; use it in scripts that must not
-miss a servo on a doubtful line. Results stream as they come; a progress bar
-runs on stderr on a terminal.
+- one round and 459 test pings (unicast pings to servos found), most of them
+  at the fastest rate with servos, where a ping costs least, and 16 at each
+  other such rate in case the loss is that rate's own;
+- a second round at every rate and 73 test pings: the quicker plan when the
+  windows are short (`--ids 1-20`, few rates) or pings are slow (servos only
+  at 9600, or a 16 ms latency timer).
+
+Any failed test ping, any bytes that form no packet, a servo answering twice
+or one found only in a later round means the line loses replies: the scan
+warns ("the line ... loses replies ... about 8% of exchanges"), then asks
+every rate again, as many rounds as that loss rate needs for a servo to have
+missed all of them with odds under 1 in 10,000. `--retries N` caps the
+rounds at 1 + N (default 3); a rate that needed more, or whose last round
+still found a servo, is reported unsure, with the `--retries` to use.
+`--retries 0`: one round, no test, for buses known to be clean.
+
+What is left: below 1 % loss a servo is missed silently with odds at most
+the loss itself times those of 459 clean pings (at worst about 1 in 1,250,
+near 0.2 % loss), and a scan that finds no servo at all cannot test the line
+(it exits 3 and says nothing answered). `--rounds 2` asks every rate twice
+whatever happens, so a reply must be lost twice; use it in scripts that must
+not miss a servo on a doubtful line. Results stream as they come; a progress
+bar runs on stderr on a terminal.
 
 Options: `--baud 57600,1M` or `all`, `--ids 1-20,30`, `--fast` (stop
 listening as soon as the line goes quiet: assumes replies back to back),
