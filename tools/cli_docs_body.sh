@@ -71,32 +71,34 @@ A reply lost on the line (the servo never heard the ping) leaves no trace:
 a servo alone at its rate looks exactly like an empty rate. So after the
 first pass the scan tests the line where servos answered. A servo is missed
 without a warning only if its reply was lost in every round *and* every
-test ping got through; the scan keeps those odds under 1 in 10,000 for any
-loss from 1 % up, by the cheaper of two plans:
+test ping got through; the scan keeps those odds, for all the servos found
+and one more, under 1 in 10,000 for any loss from 1 % up, by the cheaper of
+two plans:
 
-- one round and 459 test pings (unicast pings to servos found), most of them
-  at the fastest rate with servos, where a ping costs least, and 16 at each
-  other such rate in case the loss is that rate's own;
-- a second round at every rate and 73 test pings: the quicker plan when the
-  windows are short (`--ids 1-20`, few rates) or pings are slow (servos only
-  at 9600, or a 16 ms latency timer).
+- one round and enough test pings (unicast pings to servos found): 459 for
+  a lone servo, 597 for three, 762 for twenty; most of them at the fastest
+  rate with servos, where a ping costs least, and 16 at each other such rate
+  in case the loss is that rate's own;
+- a second round at every rate and fewer test pings (73, 147, 303): the
+  quicker plan when the windows are short (`--ids 1-20` on few rates) or
+  pings are slow (servos only at 9600, or a 16 ms latency timer).
 
 Any failed test ping, any bytes that form no packet, a servo answering twice
 or one found only in a later round means the line loses replies: the scan
 warns ("the line ... loses replies ... about 8% of exchanges"), then asks
-every rate again, as many rounds as that loss rate needs for a servo to have
-missed all of them with odds under 1 in 10,000. `--retries N` caps the
-rounds at 1 + N (default 3); a rate that needed more, or whose last round
-still found a servo, is reported unsure, with the `--retries` to use.
+every rate again, as many rounds as that loss rate needs for the scan to
+miss a servo in all of them with odds under 1 in 10,000. `--retries N` caps
+the rounds at 1 + N (default 3); a rate that needed more, or whose last
+round still found a servo, is reported unsure, with the `--retries` to use.
 `--retries 0`: one round, no test, for buses known to be clean.
 
-What is left: below 1 % loss a servo is missed silently with odds at most
-the loss itself times those of 459 clean pings (at worst about 1 in 1,250,
-near 0.2 % loss), and a scan that finds no servo at all cannot test the line
-(it exits 3 and says nothing answered). `--rounds 2` asks every rate twice
-whatever happens, so a reply must be lost twice; use it in scripts that must
-not miss a servo on a doubtful line. Results stream as they come; a progress
-bar runs on stderr on a terminal.
+What is left: below 1 % loss the odds of a silent miss are at most the loss
+itself times those of all the test pings getting through (at worst about 1
+in 1,250 per servo, near 0.2 % loss), and a scan that finds no servo at all
+cannot test the line (it exits 3 and says nothing answered). `--rounds 2`
+asks every rate twice whatever happens, so a reply must be lost twice; use
+it in scripts that must not miss a servo on a doubtful line. Results stream
+as they come; a progress bar runs on stderr on a terminal.
 
 Options: `--baud 57600,1M` or `all`, `--ids 1-20,30`, `--fast` (stop
 listening as soon as the line goes quiet: assumes replies back to back),

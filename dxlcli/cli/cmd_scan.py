@@ -27,9 +27,9 @@ def scan(ports: Tuple[str, ...], bauds: str, ids: List[int], mode: Optional[str]
     One broadcast ping per baud rate (not 253 pings), listening long enough
     for the slowest reply spacing firmware uses; --fast listens only until the
     line goes quiet, --thorough adds a ping per ID. Then the line is tested
-    where servos answered (about 460 pings, or a second round and about 70,
-    whichever is quicker), so that a servo missed without a warning has odds
-    under 1 in 10,000; if the line loses replies the scan says so and asks
+    where servos answered (460-760 pings, or a second round and 70-300,
+    whichever is quicker), so that a scan misses a servo without a warning
+    with odds under 1 in 10,000; if the line loses replies the scan says so and asks
     every rate again (up to 1 + --retries rounds), or says it is unsure.
     --retries 0: one round, no test. Results stream as they come.
 

@@ -10,17 +10,18 @@ A reply lost without a trace (the servo never heard the ping) looks exactly
 like an empty rate. With retries (``rounds`` > 1) the scan therefore bounds
 the odds of that: a servo is missed silently only if its reply was lost in
 every round *and* every test ping (a unicast ping to a servo already found)
-got through, p**R * (1-p)**T for loss p, R rounds and T test pings. After the
-first pass the scan takes the cheaper of two plans that each keep those odds
-under MISS_TARGET for any loss from LOSS_FLOOR up (``line_test_plan``): one
-round and about 460 test pings, or a second round at every rate and about 70
-(long scans of few IDs, or slow rates, pick the second). Most test pings go
-where they are cheapest, the fastest rate with servos; every other such rate
-gets a few, in case the loss is its own. Any sign of loss there, garbage, or
-a servo answering twice sends the scan round every rate again: as many rounds
-as the loss measured says are needed (``rounds_needed``). Where ``rounds``
-does not allow that many, or the last round still found a servo, the rate is
-reported unsure.
+got through, p**R * (1-p)**T for loss p, R rounds and T test pings, once for
+each servo. After the first pass the scan takes the cheaper of two plans
+that each keep those odds, summed over the servos found and one more, under
+MISS_TARGET for any loss from LOSS_FLOOR up (``line_test_plan``): one round
+and about 460-760 test pings (1 to 20 servos), or a second round at every
+rate and about 70-300 (long scans of few IDs, or slow rates, pick the
+second). Most test pings go where they are cheapest, the fastest rate with
+servos; every other such rate gets a few, in case the loss is its own. Any
+sign of loss there, garbage, or a servo answering twice sends the scan round
+every rate again: as many rounds as the loss measured says are needed
+(``rounds_needed``). Where ``rounds`` does not allow that many, or the last
+round still found a servo, the rate is reported unsure.
 """
 
 from __future__ import annotations
@@ -38,7 +39,7 @@ PING_REPLY_BYTES = 14
 MAX_RETURN_DELAY_S = 254 * 2e-6  # Return Delay Time at its maximum (X series: 2 us a unit)
 ROBOTIS_SLOT_S = 0.003  # the per-ID budget ROBOTIS' SDK allows a broadcast-ping reply
 MARGIN_S = 0.003
-MISS_TARGET = 1e-4  # odds of a servo missed without a warning, the scan's bound
+MISS_TARGET = 1e-4  # odds that a scan misses a servo without a warning (shared among the servos found and one more)
 LOSS_FLOOR = 0.01  # the bound holds for every loss from 1 % up (below, one round's odds are at most the loss itself)
 PROBES_EACH_RATE = 16  # test pings at each rate with servos besides the cheapest, in case loss is that rate's own
 
@@ -128,11 +129,11 @@ def loss_estimate(reports: Sequence[RateReport]) -> float:
     return min(0.9, (failed + late + 1) / (tried + answered + 2))
 
 
-def rounds_needed(loss: float) -> int:
-    """Broadcast rounds at a rate after which a servo that answers has missed all of them with odds under MISS_TARGET."""
+def rounds_needed(loss: float, servos: int = 1) -> int:
+    """Broadcast rounds at a rate after which any of ``servos`` servos has missed all of them with odds under MISS_TARGET."""
     if loss <= 0:
         return 1
-    return max(2, math.ceil(math.log(MISS_TARGET) / math.log(loss)))
+    return max(2, math.ceil(math.log(MISS_TARGET / servos) / math.log(loss)))
 
 
 def silent_miss_odds(rounds: int, test_pings: int, loss: float) -> float:
@@ -145,10 +146,10 @@ def worst_silent_miss(rounds: int, test_pings: int) -> float:
     return silent_miss_odds(rounds, test_pings, max(LOSS_FLOOR, rounds / (rounds + test_pings)))
 
 
-def pings_needed(rounds: int) -> int:
-    """Fewest clean test pings after which ``rounds`` rounds keep worst_silent_miss under MISS_TARGET."""
+def pings_needed(rounds: int, servos: int = 1) -> int:
+    """Fewest clean test pings after which ``rounds`` rounds keep the odds of missing any of ``servos`` under MISS_TARGET."""
     pings = 0
-    while worst_silent_miss(rounds, pings) > MISS_TARGET:
+    while servos * worst_silent_miss(rounds, pings) > MISS_TARGET:
         pings += 1
     return pings
 
@@ -165,11 +166,14 @@ class LinePlan:
     cost_s: float  # what the plan adds to the scan
 
 
-def line_test_plan(servo_rates: Sequence[int], rates: Sequence[int], max_id: int, latency_s: float, rounds_done: int, rounds_allowed: int) -> LinePlan:
+def line_test_plan(
+    servo_rates: Sequence[int], rates: Sequence[int], max_id: int, latency_s: float, rounds_done: int, rounds_allowed: int, servos: int = 1
+) -> LinePlan:
     """The cheaper way, after the first pass, to keep a silent miss under MISS_TARGET (see the module's docstring).
 
     ``servo_rates``: where servos answered (test pings need one); ``rounds_done``:
-    rounds every rate has had; ``rounds_allowed``: 1 + retries.
+    rounds every rate has had; ``rounds_allowed``: 1 + retries; ``servos``: how
+    many might be missed (the scan passes those found, and one more).
     """
     if not servo_rates:
         return LinePlan({}, False, 0.0)
@@ -177,7 +181,7 @@ def line_test_plan(servo_rates: Sequence[int], rates: Sequence[int], max_id: int
 
     def probes_for(rounds: int) -> Dict[int, int]:
         others = {rate: PROBES_EACH_RATE for rate in servo_rates if rate != cheapest}
-        others[cheapest] = max(PROBES_EACH_RATE, pings_needed(rounds) - PROBES_EACH_RATE * (len(others)))
+        others[cheapest] = max(PROBES_EACH_RATE, pings_needed(rounds, servos) - PROBES_EACH_RATE * len(others))
         return others
 
     def cost(probes: Dict[int, int]) -> float:
@@ -236,7 +240,8 @@ def scan_bus(
         _emit(report, seen, result, session, registry, bus, on_found)
     if rounds > 1 and mode != "fast":
         asked = min(r.rounds for r in reports.values()) + (1 if mode == "thorough" else 0)  # the sweep asks each ID once more
-        plan = result.plan = line_test_plan([r for r in rates if seen_at[r]], rates, max(ids), bus.latency_s, asked, max(rounds, min_rounds))
+        at_risk = len(result.found) + 1  # the servos found, and one more that may be missing
+        plan = result.plan = line_test_plan([r for r in rates if seen_at[r]], rates, max(ids), bus.latency_s, asked, max(rounds, min_rounds), at_risk)
         for rate, count in plan.probes.items():
             bus.set_baud(rate)
             _test_line(bus, reports[rate], seen_at[rate], count)
@@ -252,7 +257,7 @@ def scan_bus(
     if rounds > 1 and mode != "fast" and any(r.lossy for r in reports.values()):
         result.rescanned = True
         result.loss = loss_estimate(list(reports.values()))
-        result.rounds_needed = needed = rounds_needed(result.loss)
+        result.rounds_needed = needed = rounds_needed(result.loss, len(result.found) + 1)
         for rate in rates:
             bus.set_baud(rate)
             report, seen = reports[rate], seen_at[rate]

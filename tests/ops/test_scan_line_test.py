@@ -71,7 +71,7 @@ def test_clean_line_few_ids_gets_a_second_round_and_a_short_line_test():
     result = scan_bus(bus, RATES, FEW_IDS, rounds=3)
     assert found(result) == BENCH and not result.rescanned and not result.unsure
     assert result.plan.extra_round and bus.rounds == {57600: 2, 1000000: 2}
-    assert bus.probes == pings_needed(2) == sum(r.probes for r in result.rates)
+    assert bus.probes == pings_needed(2, servos=5) == sum(r.probes for r in result.rates)  # 4 found, and one more
     assert result.rates[0].probes == PROBES_EACH_RATE  # the rest at 1 Mbps, where a ping costs least
 
 
@@ -80,9 +80,9 @@ def test_clean_line_all_ids_gets_one_round_and_the_long_line_test_at_the_fastest
     result = scan_bus(bus, SEVEN_RATES, ALL_IDS, rounds=3)
     assert found(result) == BENCH and not result.rescanned and not result.unsure
     assert not result.plan.extra_round and set(bus.rounds.values()) == {1}
-    assert bus.probes == pings_needed(1)
+    assert bus.probes == pings_needed(1, servos=5)
     by_rate = {r.baud: r.probes for r in result.rates}
-    assert by_rate[57600] == PROBES_EACH_RATE and by_rate[1000000] == pings_needed(1) - PROBES_EACH_RATE
+    assert by_rate[57600] == PROBES_EACH_RATE and by_rate[1000000] == pings_needed(1, servos=5) - PROBES_EACH_RATE
     assert not any(by_rate[r] for r in SEVEN_RATES if r not in (57600, 1000000))  # no servo there to ping
 
 
@@ -103,14 +103,14 @@ def test_a_lone_servos_lost_reply_is_found_when_a_test_ping_fails():
 
 
 def test_the_residual_a_lost_reply_with_every_test_ping_clean_and_one_round():
-    # The case the bound is about: odds p * (1-p)**459, under MISS_TARGET for any loss from 1 %.
+    # The case the bound is about: odds p * (1-p)**T for each of the servos, under MISS_TARGET for any loss from 1 %.
     bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)})
     result = scan_bus(bus, SEVEN_RATES, ALL_IDS, rounds=3)
     assert not result.plan.extra_round and found(result) == {1: 57600, 2: 57600, 3: 57600}
     bus = ScriptedBus(BENCH, lose_broadcast={(1000000, 1, 4)})
     result = scan_bus(bus, SEVEN_RATES, ALL_IDS, rounds=3, min_rounds=2)  # dxl scan --rounds 2
     assert found(result) == BENCH and result.rates[3].found_late == [4]
-    assert bus.probes == pings_needed(2)  # two rounds done: the shorter test suffices
+    assert bus.probes == pings_needed(2, servos=5)  # two rounds done: the shorter test suffices (all 4 found, one more)
 
 
 def test_without_retries_there_is_no_test_and_the_lost_servo_is_missed():
@@ -142,28 +142,35 @@ def test_enough_retries_for_the_measured_loss_is_not_unsure():
 
 
 @pytest.mark.parametrize("loss", [0.01, 0.05, 0.1, 0.3, 0.6])
-def test_rounds_needed_meets_the_miss_target(loss):
-    k = rounds_needed(loss)
-    assert loss**k <= MISS_TARGET * (1 + 1e-9)
-    assert k == 2 or loss ** (k - 1) > MISS_TARGET
+@pytest.mark.parametrize("servos", [1, 5])
+def test_rounds_needed_meets_the_miss_target(loss, servos):
+    k = rounds_needed(loss, servos)
+    assert servos * loss**k <= MISS_TARGET * (1 + 1e-9)
+    assert k == 2 or servos * loss ** (k - 1) > MISS_TARGET
 
 
-@given(rounds=st.integers(1, 4), loss=st.floats(LOSS_FLOOR, 1.0))
-def test_the_test_pings_needed_bound_a_silent_miss_at_every_loss_from_the_floor(rounds, loss):
-    assert silent_miss_odds(rounds, pings_needed(rounds), loss) <= MISS_TARGET
+@given(rounds=st.integers(1, 4), servos=st.integers(1, 253), loss=st.floats(LOSS_FLOOR, 1.0))
+def test_the_test_pings_needed_bound_a_silent_miss_at_every_loss_from_the_floor(rounds, servos, loss):
+    assert servos * silent_miss_odds(rounds, pings_needed(rounds, servos), loss) <= MISS_TARGET
 
 
-@pytest.mark.parametrize("rounds", [1, 2, 3])
-def test_one_test_ping_fewer_would_break_the_bound_somewhere(rounds):
-    fewer = pings_needed(rounds) - 1
+@pytest.mark.parametrize("rounds, servos", [(1, 1), (2, 1), (3, 1), (1, 5), (2, 5), (1, 40)])
+def test_one_test_ping_fewer_would_break_the_bound_somewhere(rounds, servos):
+    fewer = pings_needed(rounds, servos) - 1
     losses = [LOSS_FLOOR + i / 10000 for i in range(9900)]
-    assert max(silent_miss_odds(rounds, fewer, p) for p in losses) > MISS_TARGET
+    assert servos * max(silent_miss_odds(rounds, fewer, p) for p in losses) > MISS_TARGET
+
+
+def test_more_servos_at_risk_need_more_test_pings():
+    assert pings_needed(1, 1) < pings_needed(1, 5) < pings_needed(1, 40)
+    assert pings_needed(2, 1) < pings_needed(2, 5)
 
 
 def test_the_plan_takes_a_second_round_only_where_it_costs_less_than_the_pings_it_saves():
     # one rate: a second window at 57600 (~0.76 s) beats ~386 more pings there (~1.8 s)
     one_rate = line_test_plan([57600], [57600], 252, 0.0, 1, 3)
     assert one_rate.extra_round and one_rate.probes == {57600: pings_needed(2)}
+    assert line_test_plan([57600], [57600], 252, 0.0, 1, 3, servos=5).probes == {57600: pings_needed(2, 5)}
     # seven rates: seven more windows (~8.5 s) do not
     seven = line_test_plan([57600], SEVEN_RATES, 252, 0.0, 1, 3)
     assert not seven.extra_round and seven.probes == {57600: pings_needed(1)}
