@@ -80,7 +80,8 @@ def declared_s(max_id: int) -> float:
 
     latency = 0.0  # sim:// without latency= declares none
     windows = sum(broadcast_window(max_id, baud, latency) + wire_time(10, baud) for baud in SDK_RATES)
-    plan = line_test_plan(sorted({b for _, b in EXPECTED}), SDK_RATES, max_id, latency, rounds_done=1, rounds_allowed=3)
+    plan = line_test_plan(sorted({b for _, b in EXPECTED}), SDK_RATES, max_id, latency, rounds_done=1, rounds_allowed=3,
+                          servos=len(EXPECTED) + 1)  # as scan_bus counts them: the servos found, and one more
     return windows + plan.cost_s
 
 
