@@ -29,9 +29,9 @@ def scan(ports: Tuple[str, ...], bauds: str, ids: List[int], mode: Optional[str]
     line goes quiet, --thorough adds a ping per ID. Then the line is tested
     where servos answered (460-760 pings, or a second round and 70-300,
     whichever is quicker), so that a scan misses a servo without a warning
-    with odds under 1 in 10,000; if the line loses replies the scan says so and asks
-    every rate again (up to 1 + --retries rounds), or says it is unsure.
-    --retries 0: one round, no test. Results stream as they come.
+    with odds under 1 in 10,000; if the line loses replies the scan says so
+    and asks every rate again (up to 1 + --retries rounds), or says it is
+    unsure. --retries 0: one round, no test. Results stream as they come.
 
     Exit status 3 when no servo answered.
 

@@ -161,6 +161,8 @@ def ping_round_trip(baud: int, latency_s: float) -> float:
 
 @dataclass
 class LinePlan:
+    """How a scan tests the line after its first pass (``line_test_plan``)."""
+
     probes: Dict[int, int]  # rate -> test pings there
     extra_round: bool  # a second broadcast round at every rate
     cost_s: float  # what the plan adds to the scan
