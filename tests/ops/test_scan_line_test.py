@@ -179,3 +179,39 @@ def test_the_plan_takes_a_second_round_only_where_it_costs_less_than_the_pings_i
     assert not line_test_plan([57600], [57600], 252, 0.0, 2, 3).extra_round
     assert not line_test_plan([57600], [57600], 252, 0.0, 1, 1).extra_round
     assert line_test_plan([], SEVEN_RATES, 252, 0.0, 1, 3).probes == {}
+
+
+# ---------------------------------------------------------------- through sim:// (the real Bus and simulator)
+def _scan_losing_replies(ids, lose: Set[tuple], *, min_rounds: int = 1):
+    """scan_bus over sim:// with the bench of 4 servos; ``lose``: (ID, nth reply of that ID) pairs the line drops."""
+    from tests.fuzz import faultlab as lab
+
+    with lab.bus_file(lab.SCAN_BENCH) as path:
+        bus = lab.connect(f"sim://{path}", 57600)
+        faults = bus.port.faults
+        inner, replies = faults.apply, {}
+
+        def apply(reply: bytes) -> bytes:
+            servo_id = reply[4]
+            replies[servo_id] = replies.get(servo_id, 0) + 1
+            return b"" if (servo_id, replies[servo_id]) in lose else inner(reply)
+
+        faults.apply = apply
+        try:
+            return scan_bus(bus, RATES, ids, rounds=3, min_rounds=min_rounds)
+        finally:
+            bus.close()
+
+
+def test_through_the_simulator_a_lone_servos_lost_reply_is_found_by_the_second_round():
+    result = _scan_losing_replies(FEW_IDS, {(4, 1)})  # ID 4's first reply (its broadcast answer) never arrives
+    assert found(result) == BENCH and result.plan.extra_round
+    assert result.rates[1].found_late == [4] and result.rescanned
+
+
+def test_through_the_simulator_one_lost_test_ping_makes_a_long_scan_ask_again():
+    # IDs 0-100: one round and test pings (most at 1 Mbps); ID 2's broadcast answer and a test ping to ID 1 are lost
+    result = _scan_losing_replies(list(range(101)), {(2, 1), (1, 5)})
+    assert not result.plan.extra_round and result.plan.probes[57600] == PROBES_EACH_RATE
+    assert found(result) == BENCH and result.rescanned and result.rates[0].probes_failed == 1
+    assert result.rates[0].found_late == [2]
