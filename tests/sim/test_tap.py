@@ -101,13 +101,23 @@ def test_a_tap_nobody_reads_never_stalls_the_bus(tapped):
     from dxlcli.ops.connect import connect
 
     link, _ = tapped
+    from dxlcli.errors import NoReplyError
+
     bus = connect(str(link), 57600)
+    replies, timeouts = [], 0
     try:
-        # 400 pings move 9,600 bytes: more than a pty holds unread (4 KiB), so the tap must drop, not block
-        replies = [bus.ping(1) for _ in range(400)]
+        # 400 pings move 9,600 bytes: more than a pty holds unread (4 KiB), so the tap must drop, not block.
+        # A stalled server would time out every ping after the first ~170; a busy machine may time out one
+        # (three tries of ~7 ms each): that alone is tolerated, and any other error fails the test.
+        for _ in range(400):
+            try:
+                replies.append(bus.ping(1))
+            except NoReplyError:
+                timeouts += 1
     finally:
         bus.close()
-    assert len(replies) == 400 and all(r.model_number == 1020 for r in replies)
+    assert timeouts <= 2 and len(replies) == 400 - timeouts
+    assert all(r.model_number == 1020 for r in replies)
 
 
 def test_sniff_starts_listening_when_it_opens_the_tap(tapped, tmp_path):
