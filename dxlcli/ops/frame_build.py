@@ -88,6 +88,16 @@ def _address(text: str, resolve: Optional[AddressResolver]) -> "tuple[int, Optio
         return item.address, item
 
 
+def _bulk_entries(args: Sequence[str], last: str, parse_last: Callable[[str], Any], resolve: Optional[AddressResolver]) -> List[tuple]:
+    """Bulk tokens ``ID:ADDRESS:<last>`` -> (ID, address, parsed last part), in order."""
+    entries = []
+    for token in args:
+        id_text, address_text, last_text = _split(token, 3, f"ID:ADDRESS:{last}")
+        address, _ = _address(address_text, resolve)
+        entries.append((parse_servo_id(id_text), address, parse_last(last_text)))
+    return entries
+
+
 def _data(words: Sequence[str], item: Optional[ResolvedItem], form: str) -> bytes:
     if not words:
         raise InputError(f"missing DATA; usage: {form}")
@@ -155,20 +165,11 @@ def build_packet(name: str, args: Sequence[str], resolve: Optional[AddressResolv
         return builders.sync_write(address, parse_int(args[1], "LENGTH"), writes)
     if name in ("bulk-read", "fast-bulk-read"):
         need(1, exact=False)
-        entries = []
-        for token in args:
-            id_text, address_text, length_text = _split(token, 3, "ID:ADDRESS:LENGTH")
-            address, _ = _address(address_text, resolve)
-            entries.append((parse_servo_id(id_text), address, parse_int(length_text, "LENGTH")))
+        entries = _bulk_entries(args, "LENGTH", lambda text: parse_int(text, "LENGTH"), resolve)
         return builders.bulk_read(entries, fast=name.startswith("fast"))
     if name == "bulk-write":
         need(1, exact=False)
-        entries = []
-        for token in args:
-            id_text, address_text, data_text = _split(token, 3, "ID:ADDRESS:DATA")
-            address, _ = _address(address_text, resolve)
-            entries.append((parse_servo_id(id_text), address, parse_hex_token(data_text, "DATA")))
-        return builders.bulk_write(entries)
+        return builders.bulk_write(_bulk_entries(args, "DATA", lambda text: parse_hex_token(text, "DATA"), resolve))
     # status
     need(2, exact=False)
     params = parse_hex_token(" ".join(args[2:]), "PARAMS") if len(args) > 2 else b""
