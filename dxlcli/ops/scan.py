@@ -240,7 +240,8 @@ def scan_bus(
         if mode == "thorough":
             _unicast_sweep(bus, report, seen, ids)
         _emit(report, seen, result, session, registry, bus, on_found)
-    if rounds > 1 and mode != "fast":
+    test_line = rounds > 1 and mode != "fast"  # --retries 0 and --fast trade the test for speed
+    if test_line:
         asked = min(r.rounds for r in reports.values()) + (1 if mode == "thorough" else 0)  # the sweep asks each ID once more
         at_risk = len(result.found) + 1  # the servos found, and one more that may be missing
         plan = result.plan = line_test_plan([r for r in rates if seen_at[r]], rates, max(ids), bus.latency_s, asked, max(rounds, min_rounds), at_risk)
@@ -256,7 +257,7 @@ def scan_bus(
                 before = set(seen)
                 _rounds(bus, report, seen, ids, mode, 1, rescan=False, at_least=0)
                 _emit(report, {i: seen[i] for i in sorted(set(seen) - before)}, result, session, registry, bus, on_found)
-    if rounds > 1 and mode != "fast" and any(r.lossy for r in reports.values()):
+    if test_line and any(r.lossy for r in reports.values()):
         result.rescanned = True
         result.loss = loss_estimate(list(reports.values()))
         result.rounds_needed = needed = rounds_needed(result.loss, len(result.found) + 1)
