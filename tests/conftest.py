@@ -74,3 +74,26 @@ class Dxl:
 @pytest.fixture
 def dxl(bench: Path) -> Dxl:
     return Dxl(f"sim://{bench}")
+
+
+def _speedups_built() -> bool:
+    try:
+        import _dxlcli_speedups  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+@pytest.fixture(scope="module", params=["c", "python"])
+def both_parsers(request):
+    """Runs a module twice: with the parser's C speed-up (skipped when it was not
+    built) and in pure Python. Module-scoped, so hypothesis tests can use it."""
+    from dxlcli.protocol import accel
+
+    if request.param == "c" and accel.take_frames is None:
+        pytest.skip(f"C speed-up not in use: {accel.why_not}")
+    saved = accel.take_frames
+    if request.param == "python":
+        accel.take_frames = None
+    yield request.param
+    accel.take_frames = saved

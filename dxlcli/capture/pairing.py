@@ -28,6 +28,7 @@ Imports only the stdlib and protocol.
 from __future__ import annotations
 
 from collections import deque
+from itertools import chain
 from typing import Deque, Iterable, Iterator, List, Optional, Tuple
 
 from dxlcli.protocol import BROADCAST_ID, INSTRUCTIONS, MAX_ID, BadFrame, Event, Frame, Instruction, Reply, StatusPacket, StreamParser
@@ -42,6 +43,10 @@ HOLD_LIMIT = 4096
 _new = object.__new__
 CRC_ERROR = 0x03  # status error number: the servo saw a bad CRC
 _READS = {code for code, info in INSTRUCTIONS.items() if info.is_read} | {Instruction.PING}
+_REPLY_OF = {code: info.reply for code, info in INSTRUCTIONS.items()}
+# enum members bound once: the lookups are on the hot path of pairing
+_ONE, _PER_ID, _COMBINED = Reply.ONE, Reply.PER_ID, Reply.COMBINED
+_PING, _SYNC_READ = int(Instruction.PING), int(Instruction.SYNC_READ)
 _ANY = -1  # expected-ID wildcard: a broadcast Ping, answered by whoever is there
 
 
@@ -96,27 +101,26 @@ class _Exchange:
         self.failed = False
         self.raw = raw
         self.is_read = is_read
-        self.seen = set()  # IDs that answered a broadcast Ping
+        self.seen = set() if expected == [_ANY] else None  # IDs that answered a broadcast Ping
 
 
 def expected_replies(frame: Frame) -> List[int]:
     """IDs whose status packets ``frame`` (an instruction) implies, in order; [_ANY] for a broadcast Ping."""
     packet = frame.packet
     code = packet.instruction
-    info = INSTRUCTIONS.get(code)
-    if info is None:  # unknown instruction: a servo answers it with Instruction Error
+    reply = _REPLY_OF.get(code)
+    if reply is None:  # unknown instruction: a servo answers it with Instruction Error
         return [] if packet.servo_id == BROADCAST_ID else [packet.servo_id]
-    reply = info.reply
-    if reply is Reply.ONE:
+    if reply is _ONE:
         if packet.servo_id == BROADCAST_ID:
-            return [_ANY] if code == Instruction.PING else []
+            return [_ANY] if code == _PING else []
         return [packet.servo_id]
-    if reply is Reply.PER_ID:
+    if reply is _PER_ID:
         params = packet.params
-        if code == Instruction.SYNC_READ:
+        if code == _SYNC_READ:
             return list(params[4:]) if len(params) >= 5 else []
         return list(params[0::5]) if params and len(params) % 5 == 0 else []
-    if reply is Reply.COMBINED:
+    if reply is _COMBINED:
         return [BROADCAST_ID]
     return []
 
@@ -172,11 +176,10 @@ class RecordStream:
         timeline = self.timeline
         index = self._index
         for event in events:
-            record = _new(Record)
-            fields = record.__dict__
-            fields["index"] = index
-            fields["event"] = event
-            fields["time"] = timeline.at(event.offset) if timeline is not None else None
+            record = _new(Record)  # no __init__ call; attribute stores keep 3.11's inline values
+            record.index = index
+            record.event = event
+            record.time = timeline.at(event.offset) if timeline is not None else None
             index += 1
             if event.__class__ is Frame:
                 packet = event.packet
@@ -185,19 +188,21 @@ class RecordStream:
                     servo_id = packet.servo_id
                     if (
                         exchange is not None
-                        and exchange.raw is not None
                         and exchange.is_read
-                        and servo_id in exchange.expected
+                        and exchange.raw is not None
+                        and exchange.expected
+                        and exchange.expected[0] == servo_id  # the reply next in order
                         and packet.error & 0x7F != CRC_ERROR
                         and timeline is None
                     ):
-                        exchange.expected.remove(servo_id)
+                        expected = exchange.expected
+                        del expected[0]
                         request = exchange.record
-                        fields["reply_to"] = request.index
-                        fields["request"] = request.event.packet
+                        record.reply_to = request.index
+                        record.request = request.event.packet
                         request.replies.append(index - 1)
                         self._held.append(record)
-                        if not exchange.expected:
+                        if not expected:
                             self._close(out)
                     else:
                         self._status(record, servo_id, packet.error, True, out)
@@ -237,7 +242,8 @@ class RecordStream:
             return
         code = frame.packet.instruction
         is_read = code in _READS
-        self._open = _Exchange(record, expected, True, self._end_time(frame), raw, is_read)
+        end_time = self._end_time(frame) if self.timeline is not None else None
+        self._open = _Exchange(record, expected, True, end_time, raw, is_read)
         self._held = [record]
 
     def _damaged_instruction(self, record: Record, bad: BadFrame, out: List[Record]) -> None:
@@ -298,7 +304,7 @@ class RecordStream:
         exchange = self._open
         self._open = None
         request = exchange.record
-        if exchange.flag_missing:
+        if exchange.flag_missing and exchange.expected:  # (request.missing is [] already)
             missing = [
                 i for i in exchange.expected
                 if i != _ANY and (exchange.is_read or i in self._answers_writes)
@@ -312,11 +318,17 @@ class RecordStream:
         self._held = []
 
 
-def iter_records(chunks: Iterable[Tuple[bytes, Optional[List[Tuple[int, float]]]]], max_length: int = CAPTURE_MAX_LENGTH) -> Iterator[Record]:
-    """Records for a whole capture given as ``(bytes, marks)`` chunks, streaming."""
+def record_batches(chunks: Iterable[Tuple[bytes, Optional[List[Tuple[int, float]]]]], max_length: int = CAPTURE_MAX_LENGTH) -> Iterator[List[Record]]:
+    """The records of a whole capture given as ``(bytes, marks)`` chunks, a list per chunk, streaming."""
     stream = RecordStream(max_length)
     for data, marks in chunks:
         records = stream.feed(data, marks)
         if records:
-            yield from records
-    yield from stream.close()
+            yield records
+    yield stream.close()
+
+
+def iter_records(chunks: Iterable[Tuple[bytes, Optional[List[Tuple[int, float]]]]], max_length: int = CAPTURE_MAX_LENGTH) -> Iterator[Record]:
+    """Records for a whole capture given as ``(bytes, marks)`` chunks, streaming."""
+    # chain walks each batch in C: a generator resumed per record costs more than the counting
+    return chain.from_iterable(record_batches(chunks, max_length))

@@ -203,26 +203,47 @@ class CaptureSummary:
         self._missing: Counter = Counter()  # ID -> replies that never came
 
     def add(self, record: Record) -> None:
-        event = record.event
-        self.bytes += len(event.raw)
-        if record.time is not None:
-            if self.first_time is None:
-                self.first_time = record.time
-            self.last_time = record.time
-        if event.__class__ is Frame:
-            packet = event.packet
-            if packet.__class__ is StatusPacket:
-                self._status[(packet.servo_id, packet.error, record.unsolicited)] += 1
-                if record.latency_s is not None:
-                    histogram = self._latency.get(packet.servo_id)
-                    if histogram is None:
-                        histogram = self._latency[packet.servo_id] = Counter()
-                    histogram[int(round(record.latency_s * 1e6))] += 1
-            else:
-                self._sent[(packet.servo_id, packet.instruction)] += 1
-                if record.retry_of is not None or record.missing:
-                    self._exchange(record, packet.servo_id)
-            return
+        self.add_all((record,))
+
+    def add_all(self, records: Iterable[Record]) -> int:
+        """Count ``records``; return how many. The hot loop of ``--summary``: the
+        common records (good packets, no timestamps) are counted inline."""
+        sent, status, latency = self._sent, self._status, self._latency
+        size = count = 0
+        try:
+            for record in records:
+                count += 1
+                event = record.event
+                size += len(event.raw)
+                if record.time is not None:
+                    self._time(record.time)
+                if event.__class__ is Frame:
+                    packet = event.packet
+                    if packet.__class__ is StatusPacket:
+                        key = (packet.servo_id, packet.error, record.unsolicited)
+                        status[key] = status.get(key, 0) + 1
+                        if record.latency_s is not None:
+                            histogram = latency.get(packet.servo_id)
+                            if histogram is None:
+                                histogram = latency[packet.servo_id] = Counter()
+                            histogram[int(round(record.latency_s * 1e6))] += 1
+                    else:
+                        key = (packet.servo_id, packet.instruction)
+                        sent[key] = sent.get(key, 0) + 1
+                        if record.retry_of is not None or record.missing:
+                            self._exchange(record, packet.servo_id)
+                else:
+                    self._not_a_packet(record, event)
+        finally:
+            self.bytes += size
+        return count
+
+    def _time(self, time: float) -> None:
+        if self.first_time is None:
+            self.first_time = time
+        self.last_time = time
+
+    def _not_a_packet(self, record: Record, event: Any) -> None:
         self.clean = False
         if event.kind == BAD_CRC:
             self._crc[event.servo_id] += 1
@@ -237,11 +258,6 @@ class CaptureSummary:
             self._retries[servo_id] += 1
         for missing in record.missing or ():
             self._missing[missing] += 1
-
-    def add_all(self, records: Iterable[Record]) -> None:
-        add = self.add
-        for record in records:
-            add(record)
 
     def document(self) -> Dict[str, Any]:
         ids = sorted({i for i, _ in self._sent} | {i for i, _, _ in self._status} | set(self._crc) | set(self._missing))
@@ -358,6 +374,12 @@ class DecodeRun:
 
     def entries(self, records: Iterable[Record]) -> Iterable[Entry]:
         """The entries to show, from ``records`` (consumed even when nothing is shown)."""
+        totals = self.totals
+        if totals is not None and not self.show and not self.selected.active:
+            # counting only: no entries to build, so the records go to the counters in one loop
+            self.seen += totals.add_all(records)
+            self.clean = self.clean and totals.clean
+            return
         take = self.take
         for record in records:
             entry = take(record)

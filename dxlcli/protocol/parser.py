@@ -29,6 +29,7 @@ import struct
 from dataclasses import dataclass
 from typing import Dict, List, Optional, Union
 
+from dxlcli.protocol import accel
 from dxlcli.protocol import crc as _crc
 from dxlcli.protocol.crc import _TABLE, crc16_at, wide_table
 from dxlcli.protocol.instructions import BROADCAST_ID, Instruction
@@ -149,7 +150,15 @@ class StreamParser:
         stuff_at = -1  # first FF FF FD FD at or after the packet's INST (n: none)
         pos = 0  # start of unconsumed bytes (garbage run so far: buf[pos:scan])
         scan = 0
+        take_frames = accel.take_frames
         while True:
+            if scan == pos and take_frames is not None:
+                # the C speed-up takes the run of clean packets starting here; anything
+                # else (garbage, bad header or CRC, a packet not complete) comes below
+                taken = take_frames(buf, pos, base, max_length, events)
+                if taken != pos:
+                    pos = scan = taken
+                    self._reason = None
             idx = find(HEADER3, scan)
             if idx < 0:
                 break
@@ -341,6 +350,9 @@ class StreamParser:
             )
         )
         return cut
+
+
+accel.load(Frame, InstructionPacket, StatusPacket, unstuff)
 
 
 def parse_all(data: bytes, max_length: int = DEFAULT_MAX_LENGTH) -> List[Event]:

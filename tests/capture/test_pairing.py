@@ -11,6 +11,8 @@ from dxlcli.capture.pairing import HOLD_LIMIT
 from dxlcli.protocol import BadFrame, Frame, builders as b, encode
 from tests.capture import streams as s
 
+pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
+
 BUS, MARKS = s.control_loop()
 DATA = bytes(BUS.data)
 

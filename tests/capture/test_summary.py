@@ -13,6 +13,8 @@ from dxlcli.ops.naming import stream_namer
 from dxlcli.protocol import StatusPacket, decode_fields
 from tests.capture import streams as s
 
+pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
+
 BUS, MARKS = s.control_loop()
 DATA = bytes(BUS.data)
 

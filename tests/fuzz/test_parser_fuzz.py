@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import random
 
+import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
@@ -16,6 +17,8 @@ from dxlcli.protocol import builders, encode_instruction, encode_status
 from dxlcli.protocol.parser import DEFAULT_MAX_LENGTH
 from tests.fuzz import contracts, generators
 from tests.fuzz.helpers import assert_holds
+
+pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
 
 SEEDS = st.integers(0, 2**32)  # the seed is the whole example: the generator rebuilds it from Random(seed)
 FUZZ = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])

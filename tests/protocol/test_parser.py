@@ -1,10 +1,13 @@
 """The stream parser: whole, byte by byte, inside garbage, and hostile input."""
 
+import pytest
 from hypothesis import given, settings, strategies as st
 
 from dxlcli.protocol import BadFrame, Frame, InstructionPacket, StatusPacket, StreamParser, builders as b, encode, parse_all
 from dxlcli.protocol.parser import BAD_CRC, BAD_LENGTH, GARBAGE, TRUNCATED
 from tests import vectors as v
+
+pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
 
 STREAM = v.PING_1 + v.PING_1_STATUS + v.SYNC_READ_132_4_1_2 + v.SYNC_READ_STATUS_2_2079 + v.BULK_WRITE
 

@@ -1,0 +1,189 @@
+"""The parser's optional C speed-up gives the same events as the pure-Python parser.
+
+Differential: the same stream, in the same chunking, through both paths, on
+clean, damaged and hostile input; the events must be equal field for field
+(and carry the same attributes). Skipped where the speed-up was not built.
+"""
+
+from __future__ import annotations
+
+import importlib
+import os
+import subprocess
+import sys
+
+import pytest
+from hypothesis import given, settings, strategies as st
+
+from dxlcli.protocol import StreamParser, accel, builders as b, crc16, encode, encode_status
+from dxlcli.protocol.fast import encode_fast_reply
+from dxlcli.protocol.packets import InstructionPacket, StatusPacket
+
+try:
+    import _dxlcli_speedups as speedups
+except ImportError:  # no compiler at install time
+    speedups = None
+
+needs_speedups = pytest.mark.skipif(speedups is None or accel.take_frames is None, reason=f"C speed-up not in use: {accel.why_not}")
+
+
+def events_of(data: bytes, sizes, max_length: int, use_c: bool):
+    saved = accel.take_frames
+    accel.take_frames = saved if use_c else None
+    try:
+        parser = StreamParser(max_length)
+        events, pos, i = [], 0, 0
+        while pos < len(data):
+            size = sizes[i % len(sizes)]
+            events += parser.feed(data[pos : pos + size])
+            pos += size
+            i += 1
+        return events + parser.close()
+    finally:
+        accel.take_frames = saved
+
+
+def same_events(data: bytes, sizes=(1 << 16,), max_length: int = 1024) -> list:
+    fast = events_of(data, sizes, max_length, True)
+    pure = events_of(data, sizes, max_length, False)
+    assert fast == pure
+    for a, p in zip(fast, pure):  # same classes and the same attributes, not only equal fields
+        assert type(a) is type(p) and vars(a) == vars(p)
+        if hasattr(a, "packet"):
+            assert type(a.packet) is type(p.packet) and vars(a.packet) == vars(p.packet)
+    return fast
+
+
+STUFFY = st.sampled_from([b"\xff\xff\xfd", b"\xff\xff\xfd\xfd", b"\xff\xff\xfd\x00", b"\xff\xff", b"\xfd"])
+params = st.lists(st.one_of(st.binary(max_size=6), STUFFY), max_size=6).map(b"".join)
+ids = st.one_of(st.integers(0, 252), st.just(254))
+instruction = st.builds(InstructionPacket, ids, st.integers(0, 255), params)
+status = st.builds(StatusPacket, ids, st.integers(0, 255), params)
+wire_packet = st.one_of(
+    instruction.map(encode),
+    status.map(encode_status),
+    st.lists(st.tuples(st.integers(0, 252), st.integers(0, 255), params), min_size=1, max_size=4).map(encode_fast_reply),
+)
+
+
+@st.composite
+def hostile_stream(draw) -> bytes:
+    out = bytearray()
+    for packet in draw(st.lists(wire_packet, max_size=10)):
+        fault = draw(st.sampled_from(["none", "none", "none", "flip", "cut", "noise", "header", "length"]))
+        if fault == "flip" and len(packet) > 7:
+            i = draw(st.integers(0, len(packet) - 1))
+            packet = packet[:i] + bytes((packet[i] ^ (1 << draw(st.integers(0, 7))),)) + packet[i + 1 :]
+        elif fault == "cut":
+            packet = packet[: draw(st.integers(1, len(packet)))]
+        elif fault == "noise":
+            out += draw(st.one_of(st.binary(max_size=8), STUFFY))
+        elif fault == "header":  # a header with an impossible ID or reserved byte
+            out += b"\xff\xff\xfd" + draw(st.sampled_from([b"\x00\xfd", b"\x00\xff", b"\x01\x01", b"\xfd\x01"]))
+        elif fault == "length":  # a length field too small or past max_length
+            packet = packet[:5] + draw(st.sampled_from([b"\x00\x00", b"\x02\x00", b"\x03\x00", b"\x01\x04", b"\xff\xff"])) + packet[7:]
+        out += packet
+    return bytes(out)
+
+
+@needs_speedups
+@settings(max_examples=400, deadline=None)
+@given(hostile_stream(), st.lists(st.integers(1, 40), min_size=1, max_size=4), st.sampled_from([1024, 0xFFFF, 12]))
+def test_same_events_on_hostile_streams_in_any_chunking(data, sizes, max_length):
+    events = same_events(data, sizes, max_length)
+    assert b"".join(e.raw for e in events) == data  # and every byte accounted for
+
+
+@needs_speedups
+@settings(max_examples=200, deadline=None)
+@given(st.lists(wire_packet, min_size=1, max_size=12))
+def test_clean_streams_give_every_packet(packets):
+    data = b"".join(packets)
+    events = same_events(data)
+    assert [e.raw for e in events] == packets
+
+
+@needs_speedups
+def test_stuffed_packets_and_fast_replies_are_built_as_in_python():
+    data = (
+        encode(b.write(1, 116, b"\xff\xff\xfd\x01"))  # stuffed instruction
+        + encode_status(StatusPacket(2, 0, b"\xff\xff\xfd\x07"))  # stuffed status
+        + encode_fast_reply([(1, 0, b"\xff\xff\xfd\xfd"), (2, 0, b"\x01\x02\x03\x04")])  # never unstuffed
+    )
+    write, reply, fast = same_events(data, sizes=(len(data),))
+    assert write.stuffed and write.packet.params[2:] == b"\xff\xff\xfd\x01"
+    assert reply.stuffed and reply.packet.params == b"\xff\xff\xfd\x07"
+    assert not fast.stuffed and fast.packet.servo_id == 0xFE and b"\xff\xff\xfd\xfd" in fast.packet.params
+
+
+@needs_speedups
+def test_take_frames_stops_at_the_first_byte_that_is_not_a_clean_packet():
+    ping, read = encode(b.ping(1)), encode(b.read(2, 132, 4))
+    damaged = read[:-1] + bytes((read[-1] ^ 1,))
+    events: list = []
+    assert speedups.take_frames(ping + ping + damaged + ping, 0, 100, 1024, events) == 2 * len(ping)
+    assert [e.offset for e in events] == [100, 100 + len(ping)]
+    assert speedups.take_frames(b"\x00" + ping, 0, 0, 1024, []) == 0  # garbage first: left to Python
+    assert speedups.take_frames(ping[:-1], 0, 0, 1024, []) == 0  # not complete yet
+    assert speedups.take_frames(ping, len(ping), 0, 1024, []) == len(ping)  # nothing left
+    assert speedups.take_frames(read, 0, 0, len(read) - 8, []) == 0  # longer than max_length
+    assert speedups.take_frames(read, 0, 0, len(read) - 7, []) == len(read)  # exactly max_length
+
+
+@needs_speedups
+def test_take_frames_rejects_bad_arguments_instead_of_reading_outside_the_buffer():
+    with pytest.raises(ValueError):
+        speedups.take_frames(b"\xff\xff\xfd\x00", 5, 0, 1024, [])
+    with pytest.raises(ValueError):
+        speedups.take_frames(b"\xff\xff\xfd\x00", -1, 0, 1024, [])
+    with pytest.raises(TypeError):
+        speedups.take_frames(bytearray(b"\xff"), 0, 0, 1024, [])
+
+
+@needs_speedups
+@given(st.binary(max_size=300))
+def test_c_crc_equals_python_crc(data):
+    assert speedups.crc16(data) == crc16(data)
+
+
+def test_pure_python_when_asked_by_environment():
+    code = "from dxlcli.protocol import accel; print(accel.take_frames is None, accel.status())"
+    env = dict(os.environ, **{accel.PURE_ENV: "1"})
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60, check=True)
+    assert done.stdout.strip() == f"True pure Python (disabled by {accel.PURE_ENV})"
+
+
+@needs_speedups
+def test_status_says_the_speed_up_is_in_use():
+    assert accel.status() == "C speed-up in use"
+
+
+def test_a_build_for_another_api_is_not_trusted(monkeypatch):
+    class OldBuild:
+        API_VERSION = accel.API_VERSION + 1
+
+        @staticmethod
+        def configure(*_):
+            raise AssertionError("a mismatched build must not be configured")
+
+    monkeypatch.setitem(sys.modules, "_dxlcli_speedups", OldBuild)
+    monkeypatch.delenv(accel.PURE_ENV, raising=False)
+    monkeypatch.setattr(accel, "take_frames", accel.take_frames)
+    monkeypatch.setattr(accel, "why_not", accel.why_not)
+    from dxlcli.protocol import parser
+
+    accel.load(parser.Frame, InstructionPacket, StatusPacket, lambda data: data)
+    assert accel.take_frames is None
+    assert "reinstall" in accel.why_not
+
+
+def test_no_build_means_pure_python(monkeypatch):
+    monkeypatch.setitem(sys.modules, "_dxlcli_speedups", None)  # import raises ImportError
+    monkeypatch.delenv(accel.PURE_ENV, raising=False)
+    monkeypatch.setattr(accel, "take_frames", accel.take_frames)
+    monkeypatch.setattr(accel, "why_not", accel.why_not)
+    from dxlcli.protocol import parser
+
+    accel.load(parser.Frame, InstructionPacket, StatusPacket, lambda data: data)
+    assert accel.take_frames is None and accel.status().startswith("pure Python (not built")
+    assert importlib.import_module("dxlcli.protocol").parse_all(encode(b.ping(3)))[0].packet.servo_id == 3
