@@ -8,13 +8,16 @@ pings, bulk and fast reads, error statuses, retries after a lost reply, CRC
 damage, truncation, collisions and baud-rate garbage), then times:
 
 - parse only:   StreamParser events (what every mode pays)
-- summary:      parse + pairing + the --summary counters (no entry dicts)
+- summary:      parse + pairing + the --summary counters, as `--summary` runs (no entry dicts)
 - entries:      parse + pairing + a JSON-ready dict per packet
 - full JSON:    entries + json.dumps of each (what --format jsonl writes)
 - json list:    entries written by --json's EntryWriter (a list, one object a line)
 
-and prints MB/s (CPU time, best of --repeat) and the ratio against 1.05 MB/s,
-what the fastest DYNAMIXEL rate (10.5 Mbps, 10 bits a byte) carries. Then it
+and prints MB/s (CPU time, best of --repeat) and the ratios against 1.05 MB/s,
+what the fastest DYNAMIXEL rate (10.5 Mbps, 10 bits a byte) carries, and
+against the 10 MB/s the capture issue asks for; each stage with the parser's
+C speed-up (when built) and in pure Python. ``--cli`` also times the `dxl`
+command itself on a file. Then it
 writes captures of 2 MB and --memory-mb MB (a fifth of it for the slower JSON
 mode) to a temporary folder and decodes each in a child process, printing the
 peak RSS: the same figure for both sizes means memory stays flat.
@@ -44,6 +47,7 @@ from dxlcli.protocol.fast import encode_fast_reply  # noqa: E402
 from dxlcli.protocol.packets import StatusPacket  # noqa: E402
 
 BUS_MB_S = 10.5e6 / 10 / 1e6  # 10.5 Mbps at 10 bits a byte = 1.05 MB/s
+TARGET_MB_S = 10.0  # the capture issue's bar
 IDS = [1, 2, 3, 4, 5, 6]
 
 
@@ -126,13 +130,14 @@ def parse_only(data: bytes) -> int:
 
 
 def summary(data: bytes) -> int:
+    """As `dxl frame decode --summary` runs: a counting-only DecodeRun."""
     from dxlcli.capture import iter_records
-    from dxlcli.ops.capture_summary import CaptureSummary
+    from dxlcli.ops.capture_summary import DecodeRun
 
-    totals = CaptureSummary()
-    for record in iter_records(((c, None) for c in chunks(data))):
-        totals.add(record)
-    return totals.document()["packets"]
+    run = DecodeRun(summary=True, show=False)
+    for _ in run.entries(iter_records(((c, None) for c in chunks(data)))):
+        pass
+    return run.summary()["packets"]
 
 
 def entries(data: bytes) -> int:
@@ -265,12 +270,31 @@ def memory(sizes_mb: List[int], sample: bytes) -> None:
             os.remove(path)
 
 
+def cli(data: bytes) -> None:
+    """Wall time of `dxl frame decode` on a file of the stream, start-up included, output to a pipe."""
+    with tempfile.TemporaryDirectory() as folder:
+        path = os.path.join(folder, "capture.bin")
+        with open(path, "wb") as handle:
+            handle.write(data)
+        for label, extra in (("--summary", ["--summary"]), ("--format jsonl", ["--format", "jsonl"])):
+            command = [sys.executable, "-m", "dxlcli", "frame", "decode", "--file", path, *extra]
+            started = time.perf_counter()
+            done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=600)
+            took = time.perf_counter() - started
+            if done.returncode not in (0, 1):  # 1: the capture has damaged packets, as it should
+                raise SystemExit(f"dxl failed: {done.stderr.decode(errors='replace')}")
+            rate = len(data) / took / 1e6
+            print(f"  dxl frame decode {label:<15} {took:6.2f} s wall  {rate:6.2f} MB/s  x{rate / TARGET_MB_S:5.2f} target")
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--mb", type=float, default=20.0, help="size of the generated stream (MB)")
     parser.add_argument("--repeat", type=int, default=1, help="best of N runs per stage")
     parser.add_argument("--memory-mb", type=int, default=200, help="size of the largest streamed capture for the memory check")
     parser.add_argument("--skip-memory", action="store_true")
+    parser.add_argument("--pure-only", action="store_true", help="time only the pure-Python parser path")
+    parser.add_argument("--cli", action="store_true", help="also time `dxl frame decode` itself on a file (wall, with start-up)")
     parser.add_argument("--stages", default="", help="comma separated subset: parse,summary,entries,full,json (none: memory only)")
     args = parser.parse_args()
 
@@ -279,14 +303,25 @@ def main() -> None:
     print(f"stream: {len(data) / 1e6:.1f} MB built in {time.perf_counter() - started:.1f} s; "
           f"{parse_only(data[:1_000_000])} events in its first MB")
     wanted = {s.strip() for s in args.stages.split(",") if s.strip()}
+    from dxlcli.protocol import accel
+
     print(f"Python {sys.version.split()[0]}, one core, {loop_ns():.1f} ns per empty loop iteration, load {os.getloadavg()[0]:.1f}; "
-          f"CPU time; ratio = MB/s over the {BUS_MB_S:.2f} MB/s of a 10.5 Mbps bus")
+          f"CPU time; ratios = MB/s over the {BUS_MB_S:.2f} MB/s of a 10.5 Mbps bus, and over the {TARGET_MB_S:.0f} MB/s target")
+    print(f"parser: {accel.status()}")
+    built = accel.take_frames
+    paths = [("C", built), ("Python", None)] if built is not None and not args.pure_only else [("Python", None)]
     for name, function in STAGES:
         if wanted and name.split()[0].lower() not in wanted:
             continue
-        seconds = timed(function, data, args.repeat)
-        rate = len(data) / seconds / 1e6
-        print(f"  {name:<11} {seconds:6.2f} s  {rate:6.2f} MB/s  x{rate / BUS_MB_S:5.1f}")
+        for path, take_frames in paths:
+            accel.take_frames = take_frames
+            seconds = timed(function, data, args.repeat)
+            rate = len(data) / seconds / 1e6
+            label = f"{name} ({path})"
+            print(f"  {label:<20} {seconds:6.2f} s  {rate:6.2f} MB/s  x{rate / BUS_MB_S:5.1f} bus  x{rate / TARGET_MB_S:5.2f} target")
+        accel.take_frames = built
+    if args.cli:
+        cli(data)
     if not args.skip_memory:
         print("memory (peak RSS of a child process decoding a file, streaming; json = entries built and serialised):")
         big = args.memory_mb

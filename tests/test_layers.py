@@ -1,6 +1,7 @@
 """The import rule: errors <- protocol <- registry <- {capture, bus, sim} <- ops <- cli.
 
-protocol uses only the standard library; bus never imports registry, and meets
+protocol uses only the standard library (and its own optional C speed-up,
+_dxlcli_speedups, built from dxlcli/protocol/_speedups.c); bus never imports registry, and meets
 the simulator only through its URL registration; ops never imports click or
 rich; cli reaches the rest only through ops, registry and errors.
 """
@@ -17,7 +18,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "dxlcli"
 # layer -> (dxlcli layers it may import, third-party top-level modules it may import)
 RULES = {
     "errors": (set(), set()),
-    "protocol": ({"errors", "protocol"}, set()),
+    "protocol": ({"errors", "protocol"}, {"_dxlcli_speedups"}),
     "registry": ({"errors", "registry"}, {"yaml"}),
     "capture": ({"errors", "protocol", "capture"}, set()),
     "bus": ({"errors", "protocol", "bus", "sim.__init__"}, {"serial"}),

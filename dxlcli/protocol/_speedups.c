@@ -148,6 +148,7 @@ fail:
 static PyObject *
 take_frames(PyObject *module, PyObject *args)
 {
+    (void)module;
     PyObject *buffer, *events;
     Py_ssize_t pos, base, max_length;
     if (!PyArg_ParseTuple(args, "O!nnnO!:take_frames", &PyBytes_Type, &buffer, &pos, &base, &max_length,
@@ -209,6 +210,7 @@ take_frames(PyObject *module, PyObject *args)
 static PyObject *
 configure(PyObject *module, PyObject *args)
 {
+    (void)module;
     PyObject *frame, *instruction, *status, *unstuff;
     if (!PyArg_ParseTuple(args, "O!O!O!O:configure", &PyType_Type, &frame, &PyType_Type, &instruction,
                           &PyType_Type, &status, &unstuff))
@@ -231,6 +233,7 @@ configure(PyObject *module, PyObject *args)
 static PyObject *
 crc16_py(PyObject *module, PyObject *args)
 {
+    (void)module;
     Py_buffer data;
     if (!PyArg_ParseTuple(args, "y*:crc16", &data))
         return NULL;
@@ -251,6 +254,7 @@ static PyMethodDef methods[] = {
 
 static struct PyModuleDef module_def = {
     PyModuleDef_HEAD_INIT, "_dxlcli_speedups", "Optional C speed-up of dxlcli's stream parser.", -1, methods,
+    NULL, NULL, NULL, NULL,
 };
 
 #define INTERN(var, text) if ((var = PyUnicode_InternFromString(text)) == NULL) return NULL

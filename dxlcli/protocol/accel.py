@@ -30,7 +30,7 @@ def load(frame: type, instruction: type, status: type, unstuff: Callable[[bytes]
     try:
         import _dxlcli_speedups as speedups
     except ImportError:
-        why_not = "not built (no C compiler at install time)"
+        why_not = "not built: no C compiler at install time"
         return
     if getattr(speedups, "API_VERSION", None) != API_VERSION:
         why_not = f"built for another dxlcli (API {getattr(speedups, 'API_VERSION', '?')}, need {API_VERSION}): reinstall"

@@ -185,5 +185,5 @@ def test_no_build_means_pure_python(monkeypatch):
     from dxlcli.protocol import parser
 
     accel.load(parser.Frame, InstructionPacket, StatusPacket, lambda data: data)
-    assert accel.take_frames is None and accel.status().startswith("pure Python (not built")
+    assert accel.take_frames is None and accel.status().startswith("pure Python (not built: ")
     assert importlib.import_module("dxlcli.protocol").parse_all(encode(b.ping(3)))[0].packet.servo_id == 3
