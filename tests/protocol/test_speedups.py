@@ -187,3 +187,48 @@ def test_no_build_means_pure_python(monkeypatch):
     accel.load(parser.Frame, InstructionPacket, StatusPacket, lambda data: data)
     assert accel.take_frames is None and accel.status().startswith("pure Python (not built: ")
     assert importlib.import_module("dxlcli.protocol").parse_all(encode(b.ping(3)))[0].packet.servo_id == 3
+
+
+def damaged_capture(seed: int = 5, cycles: int = 300) -> bytes:
+    """A control loop with faults: Sync Read + replies, Sync Write, reads; flipped bytes, cuts, noise."""
+    import random
+    import struct
+
+    rng = random.Random(seed)
+    out = bytearray()
+    for cycle in range(cycles):
+        packets = [encode(b.sync_read(132, 4, [1, 2, 3]))]
+        packets += [encode_status(StatusPacket(i, 0, struct.pack("<i", rng.randrange(-5000, 5000)))) for i in (1, 2, 3)]
+        packets.append(encode(b.sync_write(116, 4, {i: struct.pack("<i", rng.randrange(4096)) for i in (1, 2, 3)})))
+        if cycle % 7 == 0:
+            packets += [encode(b.write(2, 116, b"\xff\xff\xfd\x00")), encode_status(StatusPacket(2, 0, b""))]
+        for packet in packets:
+            roll = rng.random()
+            if roll < 0.03:
+                i = rng.randrange(len(packet))
+                packet = packet[:i] + bytes((packet[i] ^ 0x10,)) + packet[i + 1 :]
+            elif roll < 0.05:
+                packet = packet[: rng.randrange(1, len(packet))]
+            elif roll < 0.07:
+                out += bytes(rng.randrange(256) for _ in range(rng.randrange(1, 9)))
+            out += packet
+    return bytes(out)
+
+
+@needs_speedups
+@pytest.mark.parametrize("mode", [["--format", "jsonl"], ["--summary", "--json"]])
+def test_dxl_frame_decode_prints_the_same_with_and_without_the_speed_up(tmp_path, mode):
+    capture = tmp_path / "bus.bin"
+    capture.write_bytes(damaged_capture())
+    command = [sys.executable, "-m", "dxlcli", "frame", "decode", "--file", str(capture), *mode]
+    outputs = []
+    for pure in ("0", "1"):
+        env = dict(os.environ, **{accel.PURE_ENV: pure})
+        done = subprocess.run(command, capture_output=True, text=True, env=env, timeout=120)
+        assert done.returncode == 1, done.stderr  # 1: the capture has damaged packets
+        outputs.append(done.stdout)
+        status = subprocess.run([sys.executable, "-c", "from dxlcli.protocol import accel; print(accel.status())"],
+                                capture_output=True, text=True, env=env, timeout=60, check=True).stdout
+        assert status.startswith("C speed-up" if pure == "0" else "pure Python")  # the two runs differ as meant
+    assert outputs[0] == outputs[1]
+    assert outputs[0].count("\n") > (1 if "--summary" in mode else 1000)
