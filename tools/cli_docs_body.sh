@@ -119,6 +119,12 @@ run dxl ping 1 2
 run dxl ping 1-2 --json
 run dxl ping 7
 cat <<'EOF'
+Every ID is pinged even when one is silent: the others are shown, then the
+error, and the exit code is 3. With `--json` every ID is listed, `"answered"`
+saying which replied and `"error"` why not.
+EOF
+run dxl ping 1 7 2
+cat <<'EOF'
 ## dxl read ID[,ID...] ITEM...
 Items by name in any spelling (`"Present Position"`, `present_position`,
 `PresentPosition`) or as `ADDRESS:SIZE`; the model comes from one ping per

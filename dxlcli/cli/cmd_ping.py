@@ -17,18 +17,40 @@ from dxlcli.cli.types import IdList
 def ping(ids: Tuple[List[int], ...]) -> None:
     """Ping each ID: model name, model number and firmware.
 
+    Every ID is pinged even when one does not answer: those that answered are
+    shown (a silent one as "no valid reply"), then the error, and the exit code is 3.
+    With --json the list holds every ID, "answered" saying which replied, and
+    "error" why not.
+
     \b
       dxl ping 1 2 3 --port sim://
       dxl ping 1-3 --json
     """
     from dxlcli.cli import render
+    from dxlcli.errors import CommunicationError
     from dxlcli.ops.items import alert_report, ping_ids
 
     settings = app()
     flat = [i for group in ids for i in group]
-    records = ping_ids(settings.session(), flat)
+    records = ping_ids(settings.session(), flat, keep_going=True)
+    silent = [r for r in records if not r["answered"]]
+    if len(silent) == len(records):
+        raise CommunicationError(silent[0]["error"] if len(silent) == 1 else _silent_message(silent))
     if settings.json:
         render.emit_json(records)
     else:
-        render.table(None, ["ID", "Model", "Number", "Firmware"], [[r["id"], r["model"] or "?", r["model_number"], r["firmware"]] for r in records], {"ID": "right", "Number": "right", "Firmware": "right"})
+        render.table(None, ["ID", "Model", "Number", "Firmware"], [_row(r) for r in records], {"ID": "right", "Number": "right", "Firmware": "right"})
     render.alerts(settings, alert_report(settings.session()))
+    if silent:
+        raise CommunicationError(silent[0]["error"] if len(silent) == 1 else _silent_message(silent))
+
+
+def _row(record: dict) -> list:
+    if not record["answered"]:
+        return [record["id"], "no valid reply", "-", "-"]
+    return [record["id"], record["model"] or "?", record["model_number"], record["firmware"]]
+
+
+def _silent_message(silent: List[dict]) -> str:
+    ids = ", ".join(str(r["id"]) for r in silent)
+    return f"IDs {ids} did not answer; the first: {silent[0]['error']}"

@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.bus import PingReply
-from dxlcli.errors import DeviceError, DxlError, InputError, VerifyError
+from dxlcli.errors import CommunicationError, DeviceError, DxlError, InputError, VerifyError
 from dxlcli.ops.session import Session
 from dxlcli.ops.values import item_record
 from dxlcli.registry import RAM, ControlTable, Item, check_writable, from_bytes, parse_value, to_bytes
@@ -46,11 +46,24 @@ def resolve(session: Session, servo_id: int, spec: str) -> Tuple[Optional[Contro
     return table, table.item(spec)
 
 
-def ping_ids(session: Session, ids: Sequence[int]) -> List[Dict[str, Any]]:
-    """Model and firmware of each ID."""
+def ping_ids(session: Session, ids: Sequence[int], keep_going: bool = False) -> List[Dict[str, Any]]:
+    """Model and firmware of each ID.
+
+    With ``keep_going``, an ID that does not answer (or answers garbled) gets a
+    record with ``"answered": False`` and the ``error`` message, and the others
+    are still pinged; without it, the first such error is raised. A port error
+    is always raised.
+    """
     out = []
     for servo_id in ids:
-        reply: PingReply = session.bus.ping(servo_id)
+        try:
+            reply: PingReply = session.bus.ping(servo_id)
+        except CommunicationError as error:
+            if not keep_going:
+                raise
+            out.append({"id": servo_id, "model": None, "model_number": None, "firmware": None, "alert": None,
+                        "answered": False, "error": str(error)})
+            continue
         info = session.remember(reply)
         out.append(
             {
@@ -59,6 +72,7 @@ def ping_ids(session: Session, ids: Sequence[int]) -> List[Dict[str, Any]]:
                 "model_number": reply.model_number,
                 "firmware": reply.firmware,
                 "alert": bool(reply.error & 0x80),
+                "answered": True,
             }
         )
     return out

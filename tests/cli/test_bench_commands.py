@@ -59,8 +59,8 @@ def test_scan_reports_duplicate_ids_as_unsure(tmp_path, dxl):
 
 def test_ping(dxl):
     assert dxl.json("ping", "1", "2") == [
-        {"id": 1, "model": "XM430-W350", "model_number": 1020, "firmware": 48, "alert": False},
-        {"id": 2, "model": "XM430-W350", "model_number": 1020, "firmware": 48, "alert": False},
+        {"id": 1, "model": "XM430-W350", "model_number": 1020, "firmware": 48, "alert": False, "answered": True},
+        {"id": 2, "model": "XM430-W350", "model_number": 1020, "firmware": 48, "alert": False, "answered": True},
     ]
     result = dxl("ping", "1-2")
     assert result.exit_code == 0 and "XM430-W350" in result.stdout
@@ -71,6 +71,31 @@ def test_ping_absent_id_says_what_was_tried(dxl, bench):
     assert result.exit_code == 3
     assert stderr_of(result).startswith(f"Error: no status packet from ID 7 at 57600 bps on sim://{bench} within ")
     assert "(3 tries); check ID, baud rate and power, or run 'dxl scan'" in stderr_of(result)
+
+
+def test_ping_shows_the_servos_that_answered_when_one_is_silent(dxl, bench):
+    result = dxl("ping", "1", "7", "2")
+    assert result.exit_code == 3
+    rows = result.stdout.splitlines()[1:]
+    assert [row.split()[:2] for row in rows] == [["1", "XM430-W350"], ["7", "no"], ["2", "XM430-W350"]]
+    assert "no valid reply" in rows[1]
+    assert stderr_of(result).startswith(f"Error: no status packet from ID 7 at 57600 bps on sim://{bench} within ")
+
+
+def test_ping_json_lists_every_id_with_whether_it_answered(dxl):
+    result = dxl("ping", "7", "1", "8", "--json")
+    assert result.exit_code == 3
+    records = json.loads(result.stdout)
+    assert [(r["id"], r["answered"], r["model"]) for r in records] == [(7, False, None), (1, True, "XM430-W350"), (8, False, None)]
+    assert records[0]["error"].startswith("no status packet from ID 7 at 57600 bps")
+    assert "error" not in records[1]
+    assert stderr_of(result).startswith("Error: IDs 7, 8 did not answer; the first: no status packet from ID 7 ")
+
+
+def test_ping_of_only_silent_ids_prints_only_the_error(dxl):
+    result = dxl("ping", "7", "8", "--json")
+    assert result.exit_code == 3 and result.stdout == ""
+    assert stderr_of(result).startswith("Error: IDs 7, 8 did not answer; the first: no status packet from ID 7 ")
 
 
 def test_wrong_baud_gets_no_reply(dxl):
