@@ -13,15 +13,18 @@ Imports protocol and errors; never registry, bus, click or rich.
 
 from dxlcli.capture.detect import INPUT_FORMATS, Capture, hex_argument_chunks, open_capture
 from dxlcli.capture.hextext import parse_hex, parse_hex_token
-from dxlcli.capture.live import ListenOnly, port_chunks
+from dxlcli.capture.live import MAX_BACKLOG, ListenOnly, PortLost, PortReader, port_chunks
 from dxlcli.capture.logic_csv import CaptureWriter
 from dxlcli.capture.pairing import Record, RecordStream, TimeIndex, iter_records
 
 __all__ = [
     "INPUT_FORMATS",
+    "MAX_BACKLOG",
     "Capture",
     "CaptureWriter",
     "ListenOnly",
+    "PortLost",
+    "PortReader",
     "Record",
     "RecordStream",
     "TimeIndex",

@@ -39,7 +39,10 @@ def sniff(
     as 'dxl frame decode' shows them, with the time since the start; --json
     prints one JSON object a line. Stop with Ctrl-C (or --duration); with
     --summary the bus's health is printed then. --save keeps the bytes with
-    their times, for 'dxl frame decode --file FILE' later.
+    their times, for 'dxl frame decode --file FILE' later. The port is read on
+    a thread of its own, so no byte is lost while printing lags behind a busy
+    bus; if the port fails (adapter unplugged), what was heard is decoded and
+    summarised, and the exit code is 4.
 
     \b
       dxl sniff --port /dev/ttyUSB1 --baud 1M
@@ -49,6 +52,7 @@ def sniff(
     import time
 
     from dxlcli.cli import render
+    from dxlcli.errors import PortError
     from dxlcli.ops import frames
     from dxlcli.ops.capture_summary import DecodeRun, EntryFilter
     from dxlcli.ops.naming import stream_namer
@@ -58,7 +62,7 @@ def sniff(
     selected = EntryFilter(ids, instructions, item, errors_only, namer)
     url = settings.port_url()
     port = frames.open_listen_port(url, settings.baud)
-    save = None
+    save = sniffer = None
     try:
         if save_path:
             started = datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat()
@@ -69,20 +73,34 @@ def sniff(
         deadline = None if duration is None else time.monotonic() + duration
         if not settings.quiet:
             render.note(f"listening on {url} at {settings.baud} bps (never transmitting); Ctrl-C to stop")
+        lost: Optional[frames.PortLost] = None
         try:
             for entry in run.entries(sniffer.records((lambda: time.monotonic() >= deadline) if deadline else None)):
                 writer.write(entry)
         except KeyboardInterrupt:
             pass
-        for entry in run.entries(sniffer.finish()):
-            writer.write(entry)
+        except frames.PortLost as error:
+            lost = error
+        try:
+            for entry in run.entries(sniffer.finish()):
+                writer.write(entry)
+        except frames.PortLost as error:
+            lost = lost or error
         writer.close()
         if summary:
             (render.emit_json_line if settings.json else render.capture_summary)(run.summary())
+        saved = f"; saved to {save_path}" if save_path else ""
+        if sniffer.dropped:
+            render.note(f"warning: decoding fell behind the bus: {sniffer.dropped} of the bytes heard were not decoded"
+                        f"{' (they are in ' + save_path + ')' if save_path else ''}; use --summary or filters, or --save and decode later")
+        if lost is not None:
+            raise PortError(f"{url} failed while listening: {lost}; was the adapter unplugged? "
+                            f"{sniffer.bytes_in} bytes heard in {sniffer.elapsed():.1f} s{saved}")
         if not settings.quiet:
-            saved = f"; saved to {save_path}" if save_path else ""
             render.note(f"{sniffer.bytes_in} bytes heard in {sniffer.elapsed():.1f} s{saved}")
     finally:
+        if sniffer is not None:
+            sniffer.reader.stop()  # before the port closes under it
         if save is not None:
             save.close()
         port.close()

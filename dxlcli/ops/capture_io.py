@@ -9,14 +9,16 @@ from collections import deque
 from typing import Any, Callable, Deque, Dict, Iterator, List, Optional, Sequence, Tuple
 
 from dxlcli.capture import (
+    MAX_BACKLOG,
     Capture,
     CaptureWriter,
     ListenOnly,
+    PortLost,
+    PortReader,
     Record,
     RecordStream,
     hex_argument_chunks,
     open_capture,
-    port_chunks,
 )
 from dxlcli.errors import InputError
 from dxlcli.capture.pairing import CAPTURE_MAX_LENGTH
@@ -82,40 +84,61 @@ def open_listen_port(url: str, baud: int) -> Any:
 class Sniffer:
     """Records from a live bus as they arrive; ``finish()`` after a stop or Ctrl-C gives the rest.
 
-    The port is only ever read. ``save`` (a CaptureWriter) gets every chunk with
-    its time in seconds since the start. After ``idle_s`` of silence the open
-    exchange is closed, so an unanswered instruction is reported without
-    waiting for the next one.
+    The port is only ever read, on a thread of its own (``PortReader``), so no
+    byte is lost while decoding or printing lags behind a busy bus; ``save`` (a
+    CaptureWriter) gets every chunk there, with its time in seconds since the
+    start. After ``idle_s`` of silence the open exchange is closed, so an
+    unanswered instruction is reported without waiting for the next one.
+
+    Raises (from ``records``): PortLost when the port fails mid-listen; the
+    records decoded until then have been handed out, ``finish()`` gives the rest.
     """
 
-    def __init__(self, port: Any, save: Any = None, idle_s: float = 0.25, clock: Callable[[], float] = time.monotonic, max_length: int = CAPTURE_MAX_LENGTH) -> None:
+    def __init__(self, port: Any, save: Any = None, idle_s: float = 0.25, clock: Callable[[], float] = time.monotonic,
+                 max_length: int = CAPTURE_MAX_LENGTH, max_backlog: int = MAX_BACKLOG) -> None:
         self.port = port if isinstance(port, ListenOnly) else ListenOnly(port)
         self.save = save
         self.idle_s = idle_s
         self.clock = clock
         self.stream = RecordStream(max_length)
         self.started = clock()
-        self.bytes_in = 0
+        self.bytes_in = 0  # bytes read from the port (decoded, or counted in ``dropped``)
         self._ready: Deque[Record] = deque()  # decoded, not yet handed out (survives a Ctrl-C)
+        self._last_flush = self.started
+        self.reader = PortReader(self.port, clock, on_data=self._heard, max_backlog=max_backlog)
+        self._reading = False
+
+    @property
+    def dropped(self) -> int:
+        """Bytes heard (and saved) but not decoded: the decoding fell ``max_backlog`` behind."""
+        return self.reader.dropped
 
     def elapsed(self) -> float:
         return self.clock() - self.started
 
+    def _heard(self, data: bytes, now: float) -> None:
+        # on the reading thread: count and save every byte, however far behind decoding is
+        self.bytes_in += len(data)
+        if self.save is not None:
+            self.save.write(round(now - self.started, 6), data)
+            if now - self._last_flush > 0.5:
+                self.save.flush()
+                self._last_flush = now
+
     def records(self, stop: Optional[Callable[[], bool]] = None) -> Iterator[Record]:
         """Records as they complete, until ``stop()`` is true (or the caller stops iterating)."""
+        if not self._reading:
+            self._reading = True
+            self.reader.start()
+        yield from self._decode(self.reader.chunks(stop=stop))
+
+    def _decode(self, chunks: Iterator[Tuple[bytes, float]]) -> Iterator[Record]:
         ready = self._ready
-        last_data = last_flush = self.started
-        for data, now in port_chunks(self.port, self.clock, stop=stop):
+        last_data = self.clock()
+        for data, now in chunks:
             if data:
-                self.bytes_in += len(data)
-                at = round(now - self.started, 6)
-                if self.save is not None:
-                    self.save.write(at, data)
-                    if now - last_flush > 0.5:
-                        self.save.flush()
-                        last_flush = now
+                ready.extend(self.stream.feed(data, [(0, round(now - self.started, 6))]))
                 last_data = now
-                ready.extend(self.stream.feed(data, [(0, at)]))
             elif now - last_data >= self.idle_s:
                 ready.extend(self.stream.expire())
                 last_data = now
@@ -123,11 +146,19 @@ class Sniffer:
                 yield ready.popleft()
 
     def finish(self) -> List[Record]:
-        """What was held back, once the listening has stopped."""
-        if self.save is not None:
-            self.save.flush()
-        rest = list(self._ready) + self.stream.close()
+        """Stop listening; what was read but not yet handed out, decoded.
+
+        Raises PortLost if the port failed and that was not yet raised.
+        """
+        self.reader.stop()
+        rest = list(self._ready)
         self._ready.clear()
+        try:
+            rest += list(self._decode(self.reader.chunks(drain=True)))
+        finally:
+            rest += self.stream.close()
+            if self.save is not None:
+                self.save.flush()
         return rest
 
 

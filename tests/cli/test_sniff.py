@@ -180,3 +180,74 @@ def test_sniff_save_never_overwrites(monkeypatch, line, tmp_path):
     assert result.exit_code == 2
     assert stderr_of(result).strip() == f"Error: {saved} exists; --save never overwrites a capture: give a new name"
     assert saved.read_text() == "keep me"
+
+
+class Unplugged:
+    """A port that delivers some traffic, then fails as an unplugged USB adapter does."""
+
+    timeout = 0.02
+
+    def __init__(self, chunks):
+        self.chunks = list(chunks)
+
+    @property
+    def in_waiting(self):
+        return 0
+
+    def read(self, size=1):
+        if not self.chunks:
+            raise serial.SerialException("device reports readiness to read but returned no data (device disconnected or multiple access on port?)")
+        return self.chunks.pop(0)
+
+    def close(self):
+        pass
+
+
+def test_sniff_when_the_adapter_is_unplugged_decodes_what_it_heard_and_exits_4(monkeypatch, tmp_path):
+    from dxlcli.cli import cli
+
+    from dxlcli.protocol import StatusPacket, encode_status
+
+    heard = [encode(b.ping(1)), encode_status(StatusPacket(1, 0, bytes([0xFC, 0x03, 0x30])))]  # a ping and its reply
+    monkeypatch.setattr(frames, "open_listen_port", lambda url, baud: ListenOnly(Unplugged(heard)))
+    saved = tmp_path / "bus.csv"
+    result = make_runner().invoke(cli, ["--port", "loop://", "sniff", "--json", "--summary", "--save", str(saved)], prog_name="dxl")
+    assert result.exit_code == 4
+    *packets, summary = [json.loads(text) for text in result.stdout.splitlines()]
+    assert [(p["instruction"], p["crc_ok"]) for p in packets] == [("ping", True), ("status", True)]
+    assert packets[1]["reply_to"] == packets[0]["index"]
+    assert summary["packets"] == 2
+    message = stderr_of(result).strip().splitlines()[-1]
+    assert message.startswith("Error: loop:// failed while listening: device reports readiness to read but returned no data")
+    assert message.endswith(f"was the adapter unplugged? 24 bytes heard in {message.split(' heard in ')[1].split(' s')[0]} s; saved to {saved}")
+    assert "Traceback" not in stderr_of(result)
+    assert saved.read_text().count("\n") >= 4  # comment, header, two rows of bytes
+
+
+def test_sniff_says_when_decoding_fell_behind(monkeypatch, tmp_path):
+    from dxlcli.cli import cli
+
+    class StalledDecoder(frames.Sniffer):
+        """A backlog of 100 bytes, and decoding that starts only once the port has been read dry."""
+
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, max_backlog=100, **kwargs)
+
+        def records(self, stop=None):
+            self._reading = True
+            self.reader.start()
+            self.reader._thread.join(5)
+            yield from self._decode(self.reader.chunks(stop=stop))
+
+    heard = [encode(b.ping(1))] * 50
+    monkeypatch.setattr(frames, "open_listen_port", lambda url, baud: ListenOnly(Unplugged(heard)))
+    monkeypatch.setattr(frames, "Sniffer", StalledDecoder)
+    saved = tmp_path / "bus.csv"
+    result = make_runner().invoke(cli, ["--port", "loop://", "sniff", "--summary", "--save", str(saved)], prog_name="dxl")
+    assert result.exit_code == 4  # the port fails after the 50 pings
+    warning = next(line for line in stderr_of(result).splitlines() if line.startswith("warning: decoding fell behind"))
+    assert warning.startswith("warning: decoding fell behind the bus: 400 of the bytes heard were not decoded")
+    assert f"(they are in {saved})" in warning
+    assert "packets: 10 (10 instructions" in result.stdout  # the ten that fitted in the backlog
+    rows = [line for line in saved.read_text().splitlines()[2:] if line]
+    assert len(rows) == 50  # every byte was saved, decoded or not
