@@ -27,7 +27,7 @@ EXIT_CODES = {
     EXIT_FAILURE: "a servo answered with an error, a verification failed, a frame was bad, or a dry run found changes",
     EXIT_INPUT: "usage or input error (bad argument, unknown item, out of range, bad file or hex)",
     EXIT_COMMUNICATION: "no reply or corrupt reply after retries",
-    EXIT_PORT: "the port cannot be opened (missing, busy, permission) or cannot take the rate",
+    EXIT_PORT: "the port cannot be opened (missing, busy, permission), cannot take the rate, or failed in use (unplugged)",
     EXIT_INTERNAL: "internal error (a bug): rerun with --debug and report it",
 }
 

@@ -51,7 +51,7 @@ packet in progress: no busy waiting.
 | 1 | a servo answered with an error, a verification failed, a frame was bad, a dry run found changes, or a confirmation was declined |
 | 2 | usage or input error: bad argument, unknown item (with a suggestion), value out of range, bad plan/dump/hex |
 | 3 | no reply, or only corrupt replies, after the retries |
-| 4 | the port cannot be opened (missing, busy, permission: on Linux the dialout hint) or cannot take the rate |
+| 4 | the port cannot be opened (missing, busy, permission: on Linux the dialout hint), cannot take the rate, or failed in use (unplugged) |
 | 70 | internal error (a bug): rerun with `--debug` and report it |
 
 ## dxl ports

@@ -99,7 +99,7 @@ exit code says what kind of failure it was:
 | 1 | a servo answered with an error or its Alert bit, a verification failed, a frame was bad, a dry run or diff found changes, a confirmation was declined |
 | 2 | usage or input error: bad argument, unknown item (with a suggestion), value out of range or of the wrong unit, bad plan/dump/bus file, bad hex |
 | 3 | no reply, or only corrupt replies, after the retries |
-| 4 | the port cannot be opened (missing, busy, permission; on Linux the dialout hint), unknown URL, or a rate the port refuses |
+| 4 | the port cannot be opened (missing, busy, permission; on Linux the dialout hint), unknown URL, a rate the port refuses, or the port failed in use (adapter unplugged) |
 | 70 | internal error, a bug: rerun with `--debug` and report it |
 
 Codes are only ever added. Usage errors found by click (a bad option, a bad

@@ -94,7 +94,7 @@ def sniff(
             render.note(f"warning: decoding fell behind the bus: {sniffer.dropped} of the bytes heard were not decoded"
                         f"{' (they are in ' + save_path + ')' if save_path else ''}; use --summary or filters, or --save and decode later")
         if lost is not None:
-            raise PortError(f"{url} failed while listening: {lost}; was the adapter unplugged? "
+            raise PortError(f"port {url} failed while listening: {lost}; is the adapter still plugged in? "
                             f"{sniffer.bytes_in} bytes heard in {sniffer.elapsed():.1f} s{saved}")
         if not settings.quiet:
             render.note(f"{sniffer.bytes_in} bytes heard in {sniffer.elapsed():.1f} s{saved}")

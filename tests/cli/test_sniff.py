@@ -218,8 +218,8 @@ def test_sniff_when_the_adapter_is_unplugged_decodes_what_it_heard_and_exits_4(m
     assert packets[1]["reply_to"] == packets[0]["index"]
     assert summary["packets"] == 2
     message = stderr_of(result).strip().splitlines()[-1]
-    assert message.startswith("Error: loop:// failed while listening: device reports readiness to read but returned no data")
-    assert message.endswith(f"was the adapter unplugged? 24 bytes heard in {message.split(' heard in ')[1].split(' s')[0]} s; saved to {saved}")
+    assert message.startswith("Error: port loop:// failed while listening: device reports readiness to read but returned no data")
+    assert message.endswith(f"is the adapter still plugged in? 24 bytes heard in {message.split(' heard in ')[1].split(' s')[0]} s; saved to {saved}")
     assert "Traceback" not in stderr_of(result)
     assert saved.read_text().count("\n") >= 4  # comment, header, two rows of bytes
 
