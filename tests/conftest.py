@@ -19,8 +19,11 @@ servos:
 
 @pytest.fixture(autouse=True)
 def backups_in_tmp(tmp_path, monkeypatch):
-    """Backups written by commands under test land in the test's folder, not the user's."""
+    """Backups written by commands under test land in the test's folder, not the user's;
+    and a user's own DXL_PORT, DXL_BAUD or DXL_MODELS_PATH does not reach the tests."""
     monkeypatch.setenv("DXL_BACKUP_DIR", str(tmp_path / "backups"))
+    for name in ("DXL_PORT", "DXL_BAUD", "DXL_MODELS_PATH"):
+        monkeypatch.delenv(name, raising=False)
 
 
 @pytest.fixture(autouse=True)

@@ -27,7 +27,8 @@ is on (ID is in EEPROM) and says so, and back on after; writes; then NEW must
 answer with the same model number and OLD must be silent. If the reply to
 the write is lost, the servo is looked for (at NEW, then OLD) rather than
 the write sent again. `--assign-next` picks the lowest free ID from 1. Asks
-first unless `--yes`.
+first unless `--yes`, and only once NEW has passed those checks (a taken ID is
+refused without a question; with `--assign-next` the question names the ID).
 EOF
 run dxl set-id 1 7 --yes
 run dxl set-id 7 2 --yes

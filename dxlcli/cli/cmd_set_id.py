@@ -22,14 +22,15 @@ def set_id(old: str, new: Optional[str], assign_next: bool) -> None:
     Refuses when NEW answers already (two servos on one ID are hard to part)
     or is outside 0..252. Turns torque off when it is on (ID lives in EEPROM)
     and says so; afterwards NEW must answer with the same model number and
-    OLD must be silent. Asks first unless --yes.
+    OLD must be silent. Asks first unless --yes (after those checks: a taken
+    NEW is refused without a question).
 
     \b
       dxl set-id 1 7
       dxl set-id 1 --assign-next --yes --json
     """
     from dxlcli.cli import render
-    from dxlcli.ops.identity import set_id as change_id
+    from dxlcli.ops.identity import check_new_id, set_id as change_id
     from dxlcli.ops.targets import parse_id
 
     settings = app()
@@ -41,8 +42,10 @@ def set_id(old: str, new: Optional[str], assign_next: bool) -> None:
         raise InputError("give NEW, or --assign-next for the lowest free ID")
     session = settings.session()
     info = session.info(old_id)
-    confirm(f"Change ID {old_id} ({info.model}) to {new_id if new_id is not None else 'the lowest free ID'}?")
-    result = change_id(session, old_id, new_id, assign_next=assign_next, note=settings.note)
+    # checked before asking: a taken or impossible ID is refused without a question
+    chosen = check_new_id(session, old_id, new_id, assign_next=assign_next)
+    confirm(f"Change ID {old_id} ({info.model}) to {chosen}{' (the lowest free ID)' if assign_next else ''}?")
+    result = change_id(session, old_id, chosen, note=settings.note)
     if settings.json:
         render.emit_json(result)
     else:

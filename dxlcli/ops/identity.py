@@ -69,6 +69,30 @@ def next_free_id(taken: Sequence[int], start: int = 1) -> int:
     raise InputError("every ID from 1 to 252 is taken on this bus")
 
 
+def check_new_id(session: Session, old: int, new: Optional[int], *, assign_next: bool = False) -> int:
+    """The ID ``old`` would get (with ``assign_next``: the lowest free one), checked: in
+    range, not ``old`` itself, and nobody answering on it. Lets a caller ask before
+    changing anything only a question that can be carried out.
+
+    Raises:
+        InputError: NEW missing, out of range, the same as OLD, or taken.
+    """
+    if assign_next:
+        taken = taken_ids(session)
+        new = next_free_id(list(taken) + [old])
+    elif new is None:
+        raise InputError("give NEW, or --assign-next for the lowest free ID")
+    if not 0 <= new <= MAX_ID:
+        raise InputError(f"new ID {new} is out of range; use 0..252")
+    if new == old:
+        raise InputError(f"ID {old} already has that ID; nothing to change")
+    other = session.bus.probe(new, retries=1)
+    if other is not None:
+        holder = session.remember(other).model
+        raise InputError(f"ID {new} is taken on this bus ({holder} answered); choose another ID, or --assign-next")
+    return new
+
+
 def set_id(session: Session, old: int, new: Optional[int], *, assign_next: bool = False, note: Note = lambda text: None) -> Dict[str, Any]:
     """Give servo ``old`` the ID ``new`` (or, with ``assign_next``, the lowest free one).
 
@@ -79,19 +103,7 @@ def set_id(session: Session, old: int, new: Optional[int], *, assign_next: bool 
     bus = session.bus
     info = session.info(old)  # OLD must answer first
     table = session.table(old)
-    if assign_next:
-        taken = taken_ids(session)
-        new = next_free_id(list(taken) + [old])
-    elif new is None:
-        raise InputError("give NEW, or --assign-next for the lowest free ID")
-    if not 0 <= new <= MAX_ID:
-        raise InputError(f"new ID {new} is out of range; use 0..252")
-    if new == old:
-        raise InputError(f"ID {old} already has that ID; nothing to change")
-    other = bus.probe(new, retries=1)
-    if other is not None:
-        holder = session.remember(other).model
-        raise InputError(f"ID {new} is taken on this bus ({holder} answered); choose another ID, or --assign-next")
+    new = check_new_id(session, old, new, assign_next=assign_next)
     torque_was_on = torque_off_if_on(session, old, table, note)
     id_item = table.role("id")
     status = bus.exchange_any(builders.write(old, id_item.address, bytes((new,))), [new, old])

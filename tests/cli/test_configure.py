@@ -29,6 +29,20 @@ def test_set_id_refuses_a_taken_id_and_sends_no_write(dxl):
     assert [r["id"] for r in dxl.json("ping", "1", "2")] == [1, 2]
 
 
+def test_set_id_refuses_a_taken_id_before_asking(dxl):
+    result = dxl("set-id", "1", "2", input="y\n")
+    assert result.exit_code == 2
+    assert "[y/N]" not in stderr_of(result)  # no question whose yes would be refused
+    assert "Error: ID 2 is taken on this bus" in stderr_of(result)
+
+
+def test_set_id_assign_next_asks_with_the_id_it_chose(dxl):
+    result = dxl("set-id", "2", "--assign-next", input="y\n")
+    assert result.exit_code == 0
+    assert "Change ID 2 (XM430-W350) to 3 (the lowest free ID)? [y/N]" in stderr_of(result)
+    assert "ID 2 is now ID 3" in result.stdout
+
+
 @pytest.mark.parametrize("new", ["253", "300", "-1", "x"])
 def test_set_id_refuses_out_of_range(dxl, new):
     result = dxl("set-id", "1", new, "--yes")
