@@ -132,7 +132,13 @@ the same safety rules: torque off for EEPROM writes and back on after, the
 servo must be the dump's model, a different Baud Rate restored last with the
 port following. EEPROM settings by default; `--with-ram` adds RAM settings
 (gains, profiles), never goals, LED or torque, which would move the robot.
-`dxl reset` writes such a backup before every factory reset.
+`dxl reset` writes such a backup before every factory reset, and `dxl
+apply` and `dxl restore` before they change a servo: the servo's settings as
+they were, in the backup folder (`$DXL_BACKUP_DIR`, else
+`~/.local/state/dxlcli/backups`, one new file each time, never overwritten),
+named on stderr and as `"backup"` in the `--json` report. `dxl restore FILE`
+undoes the change. `--no-backup` skips it; servos that do not change, dry
+runs and `apply --new`'s factory-fresh servos get none.
 EOF
 run "dxl --baud 1M dump 4 --format yaml > servo4.yaml"
 run dxl --baud 1M write 4 '"Max Position Limit"' 3000

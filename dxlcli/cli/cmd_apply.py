@@ -14,9 +14,10 @@ from dxlcli.cli.options import common_options, yes_option
 @click.option("--new", "new", is_flag=True, help="Provision factory-fresh servos one at a time, as the plan's new_servos says.")
 @click.option("--continue", "keep_going", is_flag=True, help="When a servo is missing or of the wrong model, still apply the others.")
 @click.option("--wait", "wait_s", type=click.FloatRange(min=0.1), default=300.0, show_default=True, help="--new: seconds to wait for each servo to appear.")
+@click.option("--no-backup", is_flag=True, help="Do not dump a servo's settings to the backup folder before changing them.")
 @yes_option
 @common_options
-def apply(plan_file: str, dry_run: bool, new: bool, keep_going: bool, wait_s: float) -> None:
+def apply(plan_file: str, dry_run: bool, new: bool, keep_going: bool, wait_s: float, no_backup: bool) -> None:
     """Make the bus match PLAN.yaml: IDs, baud rate, and items, verified.
 
     The whole plan is checked first (models, items, values, IDs), and every
@@ -26,6 +27,9 @@ def apply(plan_file: str, dry_run: bool, new: bool, keep_going: bool, wait_s: fl
     order: torque off where EEPROM changes, EEPROM items, RAM items, each read
     back, torque restored, the baud rate last with the port following. A
     second run changes nothing. The plan format is in docs/provisioning.md.
+    Each servo that changes is first dumped to the backup folder
+    ($DXL_BACKUP_DIR, else ~/.local/state/dxlcli/backups; not for --new's
+    factory-fresh servos), so 'dxl restore FILE' undoes it.
 
     Exit status: 0 all applied (or nothing to do); 1 a dry run found changes,
     or a servo failed, was missing or of the wrong model; 2 the plan is wrong.
@@ -64,7 +68,7 @@ def apply(plan_file: str, dry_run: bool, new: bool, keep_going: bool, wait_s: fl
             for entry in done:
                 render.emit_text(f"ID {entry['from_id']} -> ID {entry['id']} ({entry['model']}): {len(entry['changes'])} change(s), verified")
         return
-    report = apply_plan(session, plan, dry_run=dry_run, keep_going=keep_going, note=settings.note)
+    report = apply_plan(session, plan, dry_run=dry_run, keep_going=keep_going, backup=not no_backup, note=settings.note)
     if settings.json:
         render.emit_json(report)
     else:

@@ -14,14 +14,17 @@ from dxlcli.cli.options import common_options
 @click.argument("dump_file", metavar="DUMP.yaml", type=click.Path(dir_okay=False))
 @click.option("--id", "servo_id", type=click.IntRange(0, 252), default=None, help="Restore onto this ID instead of the one in the dump (single-servo dumps).")
 @click.option("--with-ram", is_flag=True, help="Also restore writable RAM settings (gains, profiles); never goals, LED or torque.")
+@click.option("--no-backup", is_flag=True, help="Do not dump the servo's current settings to the backup folder first.")
 @common_options
-def restore(dump_file: str, servo_id: Optional[int], with_ram: bool) -> None:
+def restore(dump_file: str, servo_id: Optional[int], with_ram: bool, no_backup: bool) -> None:
     """Write a dump (from 'dxl dump --format yaml') back: the writable items that differ, verified.
 
     EEPROM settings by default. The servo must be the dump's model. Torque
     goes off for EEPROM writes and back on after; a different Baud Rate is
     restored last, with the port following. The ID is never changed: use
-    --id to restore onto another servo.
+    --id to restore onto another servo. Before the first write the servo's
+    current settings are dumped to the backup folder ($DXL_BACKUP_DIR, else
+    ~/.local/state/dxlcli/backups), so a restore can be undone too.
     """
     from pathlib import Path
 
@@ -36,7 +39,7 @@ def restore(dump_file: str, servo_id: Optional[int], with_ram: bool) -> None:
     if not settings.port and document.get("port") and str(document["port"]).startswith("sim://"):
         settings.port = document["port"]
     session = settings.session()
-    results = [restore_servo(session, saved, servo_id=servo_id, with_ram=with_ram, note=settings.note) for saved in document["servos"]]
+    results = [restore_servo(session, saved, servo_id=servo_id, with_ram=with_ram, backup=not no_backup, note=settings.note) for saved in document["servos"]]
     if settings.json:
         render.emit_json(results)
     else:

@@ -1,4 +1,4 @@
-"""Backup files: a dump written before anything destructive, never over another file."""
+"""Backup files: a dump written before a servo's settings change (reset, restore, apply), never over another file."""
 
 from __future__ import annotations
 
@@ -8,6 +8,8 @@ from pathlib import Path
 from typing import Optional
 
 from dxlcli.errors import InputError
+from dxlcli.ops.dump import dump_document, dump_servo, dump_yaml
+from dxlcli.ops.session import Session
 
 
 def backup_dir() -> Path:
@@ -40,3 +42,10 @@ def write_new_file(path: Path, text: str) -> Path:
 def backup_path(servo_id: int, model: str, directory: Optional[Path] = None) -> Path:
     stamp = datetime.datetime.now(datetime.timezone.utc).strftime("%Y%m%dT%H%M%S%fZ")
     return (directory or backup_dir()) / f"id{servo_id}-{model}-{stamp}.yaml"
+
+
+def backup_servo(session: Session, servo_id: int, path: Optional[Path] = None) -> Path:
+    """Dump ``servo_id`` to a new YAML file (``dxl restore`` reads it); return its path."""
+    dump = dump_servo(session, servo_id)
+    text = dump_yaml(dump_document([dump], str(session.bus.url), session.bus.baud))
+    return write_new_file(path or backup_path(servo_id, dump["model"]), text)

@@ -7,8 +7,7 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional, Sequence
 
 from dxlcli.errors import BadReplyError, DeviceError, InputError, NoReplyError
-from dxlcli.ops.backups import backup_path, write_new_file
-from dxlcli.ops.dump import dump_document, dump_servo, dump_yaml
+from dxlcli.ops.backups import backup_servo
 from dxlcli.ops.session import Session
 from dxlcli.ops.targets import format_baud
 from dxlcli.protocol import BROADCAST_ID
@@ -16,13 +15,6 @@ from dxlcli.protocol import BROADCAST_ID
 KEEP_OPTIONS = {"none": 0xFF, "id": 0x01, "id-baud": 0x02}
 REBOOT_WAIT_S = 3.0  # firmware restarts in well under a second; give it room
 POLL_S = 0.02
-
-
-def backup_servo(session: Session, servo_id: int, path: Optional[Path] = None) -> Path:
-    """Dump ``servo_id`` to a new YAML file (restore reads it); return its path."""
-    dump = dump_servo(session, servo_id)
-    text = dump_yaml(dump_document([dump], str(session.bus.url), session.bus.baud))
-    return write_new_file(path or backup_path(servo_id, dump["model"]), text)
 
 
 def reset_target(session: Session, servo_id: int, keep: str) -> Dict[str, int]:

@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional
 
 from dxlcli.errors import DeviceError, DxlError, NoReplyError, PortError
+from dxlcli.ops.backups import backup_servo
 from dxlcli.ops.changes import torque_back_on, torque_off_if_on, write_verified
 from dxlcli.ops.identity import set_baud, set_id
 from dxlcli.ops.plan import Plan, PlannedServo
@@ -34,9 +35,11 @@ class ServoReport:
     baud_found: Optional[int] = None
     changes: List[Dict[str, Any]] = field(default_factory=list)
     error: Optional[str] = None
+    backup: Optional[str] = None  # the settings before the changes, as a dump file
 
     def to_json(self) -> Dict[str, Any]:
-        return {"id": self.servo_id, "model": self.model, "status": self.status, "baud_found": self.baud_found, "changes": self.changes, "error": self.error}
+        return {"id": self.servo_id, "model": self.model, "status": self.status, "baud_found": self.baud_found,
+                "changes": self.changes, "error": self.error, "backup": self.backup}
 
 
 def _locate(session: Session, planned: PlannedServo, rates: List[int]) -> ServoReport:
@@ -70,10 +73,13 @@ def _diff(session: Session, planned: PlannedServo, report: ServoReport, target_b
         report.changes.append({"item": "Baud Rate", "old": report.baud_found, "new": target_baud, "area": "EEPROM", "verified": None})
 
 
-def _write(session: Session, planned: PlannedServo, report: ServoReport, target_baud: int, note: Note) -> None:
+def _write(session: Session, planned: PlannedServo, report: ServoReport, target_baud: int, note: Note, backup: bool = True) -> None:
     bus = session.bus
     servo_id, table = planned.servo_id, planned.table
     bus.set_baud(report.baud_found)
+    if backup and report.changes:
+        report.backup = str(backup_servo(session, servo_id))
+        note(f"ID {servo_id}: settings backed up to {report.backup}")
     by_name = {p.item.name: p for p in planned.items}
     item_changes = [c for c in report.changes if c["item"] in by_name]
     torque = table.role("torque")
@@ -95,8 +101,12 @@ def _write(session: Session, planned: PlannedServo, report: ServoReport, target_
         report.baud_found = target_baud
 
 
-def apply_plan(session: Session, plan: Plan, *, dry_run: bool = False, keep_going: bool = False, note: Note = lambda text: None) -> Dict[str, Any]:
-    """Make the bus look like ``plan``; a report per servo. Second runs change nothing."""
+def apply_plan(session: Session, plan: Plan, *, dry_run: bool = False, keep_going: bool = False, backup: bool = True,
+               note: Note = lambda text: None) -> Dict[str, Any]:
+    """Make the bus look like ``plan``; a report per servo. Second runs change nothing.
+
+    Each servo that changes is backed up first (``backup``): its report names the file.
+    """
     rates = [plan.baud] + [r for r in plan.search if r != plan.baud]
     reports = [_locate(session, planned, rates) for planned in plan.servos]
     blocked = [r for r in reports if r.status in ("missing", "wrong_model")]
@@ -118,7 +128,7 @@ def apply_plan(session: Session, plan: Plan, *, dry_run: bool = False, keep_goin
             elif dry_run:
                 report.status = "would_change"
             else:
-                _write(session, planned, report, plan.baud, note)
+                _write(session, planned, report, plan.baud, note, backup)
                 report.status = "changed"
         except PortError as error:  # the adapter is gone: nothing more can be done or checked
             report.status, report.error = "failed", f"the port failed during this servo's changes: {error}"
@@ -183,7 +193,7 @@ def apply_new(
             set_id(session, fresh_id, planned_id, note=note)
         report = ServoReport(planned_id, planned.table.model, baud_found=fresh_baud)
         _diff(session, planned, report, plan.baud)
-        _write(session, planned, report, plan.baud, note)
+        _write(session, planned, report, plan.baud, note, backup=False)  # factory settings: nothing to keep
         report.status = "changed" if report.changes else "unchanged"
         entry = report.to_json()
         entry["from_id"] = fresh_id

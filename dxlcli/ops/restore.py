@@ -6,6 +6,7 @@ from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional
 
 from dxlcli.errors import DeviceError, InputError
+from dxlcli.ops.backups import backup_servo
 from dxlcli.ops.changes import torque_back_on, torque_off_if_on, write_verified
 from dxlcli.ops.dump import dump_servo
 from dxlcli.ops.identity import set_baud
@@ -51,12 +52,15 @@ def _json_items(servo: Dict[str, Any]) -> Dict[str, Any]:
     return items
 
 
-def restore_servo(session: Session, saved: Dict[str, Any], *, servo_id: Optional[int] = None, with_ram: bool = False, note: Note = lambda text: None) -> Dict[str, Any]:
+def restore_servo(session: Session, saved: Dict[str, Any], *, servo_id: Optional[int] = None, with_ram: bool = False,
+                  backup: bool = True, note: Note = lambda text: None) -> Dict[str, Any]:
     """Write back the writable items of ``saved`` that differ on the servo, verify each.
 
     EEPROM items by default (with ``with_ram``, RAM settings too, never goals
-    or torque). Torque goes off for EEPROM writes and comes back. A different
-    Baud Rate is restored last, with the port following.
+    or torque). Before the first write the servo's settings are backed up
+    (``backup``; the path is in the result), so a restore can be undone. Torque
+    goes off for EEPROM writes and comes back. A different Baud Rate is
+    restored last, with the port following.
 
     Raises:
         DeviceError: the servo is another model. VerifyError: a value did not stick.
@@ -87,6 +91,10 @@ def restore_servo(session: Session, saved: Dict[str, Any], *, servo_id: Optional
         current = from_bytes(item, bus.read(target, item.address, item.size))
         if current != value:
             changes.append({"item": item.name, "old": current, "new": int(value), "area": item.area, "verified": None, "_item": item})
+    saved_to = None
+    if backup and (changes or wanted_baud is not None):
+        saved_to = str(backup_servo(session, target))
+        note(f"ID {target}: settings backed up to {saved_to}")
     torque_was_on = any(c["area"] == "EEPROM" for c in changes) and torque_off_if_on(session, target, table, note)
     try:
         for change in changes:
@@ -99,7 +107,7 @@ def restore_servo(session: Session, saved: Dict[str, Any], *, servo_id: Optional
         old = bus.baud
         set_baud(session, [target], wanted_baud, note=note)
         changes.append({"item": baud_item.name, "old": old, "new": wanted_baud, "area": "EEPROM", "verified": True})
-    return {"id": target, "model": table.model, "changes": changes, "status": "changed" if changes else "unchanged"}
+    return {"id": target, "model": table.model, "changes": changes, "status": "changed" if changes else "unchanged", "backup": saved_to}
 
 
 def diff_items(a: Dict[str, Any], b: Dict[str, Any]) -> List[Dict[str, Any]]:

@@ -66,6 +66,26 @@ def test_apply_verifies_and_second_run_changes_nothing(dxl, plan):
     assert dxl("apply", str(plan), "--dry-run").exit_code == 0
 
 
+def test_apply_backs_up_each_servo_it_changes(dxl, plan, tmp_path):
+    report = json.loads(dxl("apply", str(plan), "--json").stdout)
+    backups = {s["id"]: Path(s["backup"]) for s in report["servos"]}
+    assert sorted(p.name.split("-")[0] for p in backups.values()) == ["id1", "id2"]
+    kept = yaml.safe_load(backups[1].read_text())
+    items = kept["servos"][0]["items"]
+    assert items["Return Delay Time"] == 250 and items["Max Position Limit"] == 4095  # the values before the plan
+    again = json.loads(dxl("apply", str(plan), "--json").stdout)
+    assert [s["backup"] for s in again["servos"]] == [None, None]  # nothing changed: no backup
+    assert len(list((tmp_path / "backups").iterdir())) == 2
+
+
+def test_apply_dry_run_and_no_backup_write_no_backup(dxl, plan, tmp_path):
+    dxl("apply", str(plan), "--dry-run")
+    report = json.loads(dxl("apply", str(plan), "--json", "--no-backup").stdout)
+    assert [s["status"] for s in report["servos"]] == ["changed", "changed"]
+    assert [s["backup"] for s in report["servos"]] == [None, None]
+    assert not (tmp_path / "backups").exists()
+
+
 def test_apply_turns_torque_off_for_eeprom_and_restores_it(dxl, plan):
     dxl("torque", "1", "on")
     result = dxl("apply", str(plan))
@@ -228,6 +248,30 @@ def test_dump_then_restore(dxl, tmp_path):
         ("Max Position Limit", 1000, 4095, True),
     }
     assert dxl.json("restore", str(saved))[0]["status"] == "unchanged"
+
+
+def test_restore_backs_up_first_so_the_restore_can_be_undone(dxl, tmp_path):
+    saved = tmp_path / "servo1.yaml"
+    saved.write_text(dxl("dump", "1", "--format", "yaml").stdout)
+    dxl("write", "1", "Return Delay Time", "7")
+    result = dxl("restore", str(saved), "--json")
+    (restored,) = json.loads(result.stdout)
+    backup = Path(restored["backup"])
+    assert backup.parent == tmp_path / "backups" and backup.name.startswith("id1-XM430-W350-")
+    assert f"ID 1: settings backed up to {backup}" in stderr_of(result)
+    assert dxl.json("read", "1", "Return Delay Time")[0]["value"] == 250
+    undo = dxl.json("restore", str(backup))  # the backup holds the settings before the restore
+    assert [(c["item"], c["new"]) for c in undo[0]["changes"]] == [("Return Delay Time", 7)]
+    assert dxl.json("read", "1", "Return Delay Time")[0]["value"] == 7
+
+
+def test_restore_without_changes_or_with_no_backup_writes_no_backup(dxl, tmp_path):
+    saved = tmp_path / "servo1.yaml"
+    saved.write_text(dxl("dump", "1", "--format", "yaml").stdout)
+    assert dxl.json("restore", str(saved))[0]["backup"] is None  # nothing differs: nothing to keep
+    dxl("write", "1", "Return Delay Time", "7")
+    assert dxl.json("restore", str(saved), "--no-backup")[0]["backup"] is None
+    assert not (tmp_path / "backups").exists()
 
 
 def test_restore_onto_another_id_and_model_check(dxl, tmp_path):
