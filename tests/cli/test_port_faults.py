@@ -178,7 +178,7 @@ def test_port_vanishing_mid_apply_never_reports_a_half_written_servo_as_changed(
     assert wrote, stderr
     assert "Traceback" not in stderr
     assert apply.returncode in (3, 4), (apply.returncode, error_lines(stderr), out)
-    [line] = error_lines(stderr)
+    [line] = [text for text in error_lines(stderr) if ": settings backed up to " not in text]
     assert line.startswith("Error: ")
     if out.strip():  # a report, if any, may call a servo changed only when every write read back
         for servo in json.loads(out)["servos"]:
