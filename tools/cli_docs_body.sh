@@ -120,8 +120,9 @@ run dxl ping 1-2 --json
 run dxl ping 7
 cat <<'EOF'
 Every ID is pinged even when one is silent: the others are shown, then the
-error, and the exit code is 3. With `--json` every ID is listed, `"answered"`
-saying which replied and `"error"` why not.
+error, and the exit code is 3 (several silent IDs: one line naming them
+all). With `--json` every ID is listed, `"answered"` saying which replied
+and `"error"` why not.
 EOF
 run dxl ping 1 7 2
 cat <<'EOF'
@@ -161,7 +162,11 @@ run dxl write 1 '"Goal Position"' 5000
 run dxl write 1,2 '"Profile Velocity"' 30rpm --json
 cat <<'EOF'
 ## dxl torque ID[,ID...] on|off, dxl action [ID]
+Every ID is switched even when one fails (torque off must not stop at a
+silent servo): each is shown, then the error; with `--json` a servo that
+failed has `"torque": null` and its `"error"`.
 EOF
+run dxl torque 1,9,2 off
 run dxl torque 2 on
 run dxl write 2 goal_position 1000 --reg
 run dxl action 2

@@ -7,7 +7,7 @@ from typing import List, Tuple
 import click
 
 from dxlcli.cli.context import app
-from dxlcli.cli.options import common_options
+from dxlcli.cli.options import common_options, raise_failures
 from dxlcli.cli.types import IdList
 
 
@@ -27,30 +27,22 @@ def ping(ids: Tuple[List[int], ...]) -> None:
       dxl ping 1-3 --json
     """
     from dxlcli.cli import render
-    from dxlcli.errors import CommunicationError
     from dxlcli.ops.items import alert_report, ping_ids
 
     settings = app()
     flat = [i for group in ids for i in group]
-    records = ping_ids(settings.session(), flat, keep_going=True)
-    silent = [r for r in records if not r["answered"]]
-    if len(silent) == len(records):
-        raise CommunicationError(silent[0]["error"] if len(silent) == 1 else _silent_message(silent))
-    if settings.json:
-        render.emit_json(records)
-    else:
-        render.table(None, ["ID", "Model", "Number", "Firmware"], [_row(r) for r in records], {"ID": "right", "Number": "right", "Firmware": "right"})
-    render.alerts(settings, alert_report(settings.session()))
-    if silent:
-        raise CommunicationError(silent[0]["error"] if len(silent) == 1 else _silent_message(silent))
+    failures: list = []
+    records = ping_ids(settings.session(), flat, failures)
+    if len(failures) < len(records):  # someone answered: show them before the error
+        if settings.json:
+            render.emit_json(records)
+        else:
+            render.table(None, ["ID", "Model", "Number", "Firmware"], [_row(r) for r in records], {"ID": "right", "Number": "right", "Firmware": "right"})
+        render.alerts(settings, alert_report(settings.session()))
+    raise_failures(failures)
 
 
 def _row(record: dict) -> list:
     if not record["answered"]:
         return [record["id"], "no valid reply", "-", "-"]
     return [record["id"], record["model"] or "?", record["model_number"], record["firmware"]]
-
-
-def _silent_message(silent: List[dict]) -> str:
-    ids = ", ".join(str(r["id"]) for r in silent)
-    return f"IDs {ids} did not answer; the first: {silent[0]['error']}"

@@ -7,7 +7,7 @@ from typing import List
 import click
 
 from dxlcli.cli.context import app
-from dxlcli.cli.options import common_options
+from dxlcli.cli.options import common_options, raise_failures
 from dxlcli.cli.types import IdList
 
 
@@ -19,15 +19,23 @@ def torque(ids: List[int], state: str) -> None:
     """Turn Torque Enable on or off, and read it back.
 
     EEPROM items (ID, Baud Rate, Operating Mode, limits ...) can be written
-    only with torque off.
+    only with torque off. Every ID is switched even when one fails (torque
+    off must not stop at a silent servo): each is shown, then the error.
+    With --json, a servo that failed has "torque": null and its "error".
     """
     from dxlcli.cli import render
     from dxlcli.ops.items import set_torque
 
     settings = app()
-    records = set_torque(settings.session(), ids, state == "on")
-    if settings.json:
-        render.emit_json(records)
-    else:
-        for record in records:
-            render.emit_text(f"ID {record['id']}: torque {'on' if record['torque'] else 'off'}")
+    failures: list = []
+    records = set_torque(settings.session(), ids, state == "on", failures)
+    if len(failures) < len(records):  # some were switched: show them before the error
+        if settings.json:
+            render.emit_json(records)
+        else:
+            for record in records:
+                if record["torque"] is None:
+                    render.emit_text(f"ID {record['id']}: failed, torque unknown")
+                else:
+                    render.emit_text(f"ID {record['id']}: torque {'on' if record['torque'] else 'off'}")
+    raise_failures(failures)

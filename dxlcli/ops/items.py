@@ -13,7 +13,7 @@ from dataclasses import dataclass
 from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.bus import PingReply
-from dxlcli.errors import CommunicationError, DeviceError, DxlError, InputError, VerifyError
+from dxlcli.errors import DeviceError, DxlError, InputError, PortError, VerifyError
 from dxlcli.ops.session import Session
 from dxlcli.ops.values import item_record
 from dxlcli.registry import RAM, ControlTable, Item, check_writable, from_bytes, parse_value, to_bytes
@@ -46,21 +46,31 @@ def resolve(session: Session, servo_id: int, spec: str) -> Tuple[Optional[Contro
     return table, table.item(spec)
 
 
-def ping_ids(session: Session, ids: Sequence[int], keep_going: bool = False) -> List[Dict[str, Any]]:
+Failures = List[Tuple[int, DxlError]]
+
+
+def _collect(failures: Optional[Failures], servo_id: int, error: DxlError) -> None:
+    """Keep going past one servo's failure when the caller collects them; a port failure always stops."""
+    if failures is None or isinstance(error, PortError):
+        raise error
+    failures.append((servo_id, error))
+
+
+def ping_ids(session: Session, ids: Sequence[int], failures: Optional[Failures] = None) -> List[Dict[str, Any]]:
     """Model and firmware of each ID.
 
-    With ``keep_going``, an ID that does not answer (or answers garbled) gets a
-    record with ``"answered": False`` and the ``error`` message, and the others
-    are still pinged; without it, the first such error is raised. A port error
-    is always raised.
+    With ``failures`` (a list), an ID that does not answer, or answers garbled
+    or with an error, gets a record with ``"answered": False`` and the
+    ``error`` message, its error goes into ``failures`` with its ID, and the
+    other IDs are still pinged. Without it, the first error is raised. A port
+    error is always raised.
     """
     out = []
     for servo_id in ids:
         try:
             reply: PingReply = session.bus.ping(servo_id)
-        except CommunicationError as error:
-            if not keep_going:
-                raise
+        except DxlError as error:
+            _collect(failures, servo_id, error)
             out.append({"id": servo_id, "model": None, "model_number": None, "firmware": None, "alert": None,
                         "answered": False, "error": str(error)})
             continue
@@ -253,18 +263,28 @@ def write_items(
     return records
 
 
-def set_torque(session: Session, ids: Sequence[int], on: bool) -> List[Dict[str, Any]]:
-    """Torque Enable on or off for each ID, read back."""
+def set_torque(session: Session, ids: Sequence[int], on: bool, failures: Optional[Failures] = None) -> List[Dict[str, Any]]:
+    """Torque Enable on or off for each ID, read back.
+
+    With ``failures`` (a list), a servo that fails gets ``"torque": None`` and
+    the ``error`` message, and the others are still switched: turning torque
+    off must not stop at the first silent servo. A port error is always raised.
+    """
     out = []
     for servo_id in ids:
-        table = session.table(servo_id)
-        torque = table.role("torque")
-        if torque is None:
-            raise DxlError(f"{table.model} has no Torque Enable item")
-        session.bus.write(servo_id, torque.address, b"\x01" if on else b"\x00")
-        back = from_bytes(torque, session.bus.read(servo_id, torque.address, torque.size))
-        if back != int(on):
-            raise VerifyError(f"ID {servo_id}: Torque Enable reads {back} after writing {int(on)}")
+        try:
+            table = session.table(servo_id)
+            torque = table.role("torque")
+            if torque is None:
+                raise DxlError(f"{table.model} has no Torque Enable item")
+            session.bus.write(servo_id, torque.address, b"\x01" if on else b"\x00")
+            back = from_bytes(torque, session.bus.read(servo_id, torque.address, torque.size))
+            if back != int(on):
+                raise VerifyError(f"ID {servo_id}: Torque Enable reads {back} after writing {int(on)}")
+        except DxlError as error:
+            _collect(failures, servo_id, error)
+            out.append({"id": servo_id, "torque": None, "error": str(error)})
+            continue
         out.append({"id": servo_id, "torque": bool(back)})
     return out
 

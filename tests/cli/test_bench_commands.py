@@ -89,13 +89,13 @@ def test_ping_json_lists_every_id_with_whether_it_answered(dxl):
     assert [(r["id"], r["answered"], r["model"]) for r in records] == [(7, False, None), (1, True, "XM430-W350"), (8, False, None)]
     assert records[0]["error"].startswith("no status packet from ID 7 at 57600 bps")
     assert "error" not in records[1]
-    assert stderr_of(result).startswith("Error: IDs 7, 8 did not answer; the first: no status packet from ID 7 ")
+    assert stderr_of(result).startswith("Error: IDs 7, 8 failed; the first: no status packet from ID 7 ")
 
 
 def test_ping_of_only_silent_ids_prints_only_the_error(dxl):
     result = dxl("ping", "7", "8", "--json")
     assert result.exit_code == 3 and result.stdout == ""
-    assert stderr_of(result).startswith("Error: IDs 7, 8 did not answer; the first: no status packet from ID 7 ")
+    assert stderr_of(result).startswith("Error: IDs 7, 8 failed; the first: no status packet from ID 7 ")
 
 
 def test_wrong_baud_gets_no_reply(dxl):
@@ -201,6 +201,22 @@ def test_sync_write_to_several_ids_is_verified(dxl):
     dxl("torque", "1,2", "on")
     records = dxl.json("write", "1,2", "Goal Position", "3000")
     assert [(r["id"], r["verified"]) for r in records] == [(1, True), (2, True)]
+
+
+def test_torque_off_goes_on_past_a_silent_servo(dxl):
+    dxl("torque", "1,2", "on")
+    result = dxl("torque", "1,9,2", "off")
+    assert result.exit_code == 3
+    assert result.stdout.splitlines() == ["ID 1: torque off", "ID 9: failed, torque unknown", "ID 2: torque off"]
+    assert stderr_of(result).startswith("Error: no status packet from ID 9 ")
+    assert [r["value"] for r in dxl.json("read", "1,2", "Torque Enable")] == [0, 0]
+
+
+def test_torque_json_marks_the_servo_that_failed(dxl):
+    result = dxl("torque", "9,1", "on", "--json")
+    assert result.exit_code == 3
+    assert [(r["id"], r["torque"]) for r in json.loads(result.stdout)] == [(9, None), (1, True)]
+    assert json.loads(result.stdout)[0]["error"].startswith("no status packet from ID 9")
 
 
 def test_reg_write_then_action(dxl):
