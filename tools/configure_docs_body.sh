@@ -69,9 +69,11 @@ cat <<'EOF'
 ## dxl reboot ID...|all
 RAM back to initial values (torque off), EEPROM kept; waits for the servo to
 answer again and reports how long it took. A reboot also clears a hardware
-alert once its cause is gone.
+alert once its cause is gone. Every ID is rebooted even when one does not
+answer: each is shown, then the error (exit 3).
 EOF
 run dxl reboot 2
+run dxl reboot 1 9 2
 cat <<'EOF'
 ## dxl clear ID
 Resets the multi-turn revolution count. A moving servo answers Result Fail;

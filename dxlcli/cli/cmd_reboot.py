@@ -7,7 +7,7 @@ from typing import Tuple
 import click
 
 from dxlcli.cli.context import app
-from dxlcli.cli.options import common_options
+from dxlcli.cli.options import common_options, raise_failures
 
 
 @click.command()
@@ -17,7 +17,8 @@ def reboot(targets: Tuple[str, ...]) -> None:
     """Reboot servos and report how long each took to answer again.
 
     RAM items return to their initial values (torque off); EEPROM is kept.
-    A reboot also clears a hardware alert once its cause is gone.
+    A reboot also clears a hardware alert once its cause is gone. Every ID
+    is rebooted even when one does not answer: each is shown, then the error.
     """
     from dxlcli.cli import render
     from dxlcli.ops.identity import taken_ids
@@ -30,9 +31,15 @@ def reboot(targets: Tuple[str, ...]) -> None:
         ids = sorted(taken_ids(session))
     else:
         ids = [i for t in targets for i in parse_ids(t)]
-    results = do_reboot(session, ids)
-    if settings.json:
-        render.emit_json(results)
-    else:
-        for r in results:
-            render.emit_text(f"ID {r['id']} rebooted, answering again after {r['answered_after_s'] * 1000:.0f} ms")
+    failures: list = []
+    results = do_reboot(session, ids, failures)
+    if len(failures) < len(results):  # some were rebooted: show them before the error
+        if settings.json:
+            render.emit_json(results)
+        else:
+            for r in results:
+                if r["answered_after_s"] is None:
+                    render.emit_text(f"ID {r['id']}: failed")
+                else:
+                    render.emit_text(f"ID {r['id']} rebooted, answering again after {r['answered_after_s'] * 1000:.0f} ms")
+    raise_failures(failures)

@@ -31,7 +31,8 @@ def reset(servo_id: str, keep: str, backup: Optional[str]) -> None:
 
     from dxlcli.cli import render
     from dxlcli.errors import InputError
-    from dxlcli.ops.maintenance import backup_servo, factory_reset, reset_conflict, reset_target
+    from dxlcli.ops.backups import backup_servo
+    from dxlcli.ops.maintenance import factory_reset, reset_conflict, reset_target
     from dxlcli.ops.targets import format_baud, parse_id
 
     settings = app()

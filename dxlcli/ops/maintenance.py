@@ -4,9 +4,9 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Sequence
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
-from dxlcli.errors import BadReplyError, DeviceError, InputError, NoReplyError
+from dxlcli.errors import BadReplyError, DeviceError, DxlError, InputError, NoReplyError, PortError
 from dxlcli.ops.backups import backup_servo
 from dxlcli.ops.session import Session
 from dxlcli.ops.targets import format_baud
@@ -92,16 +92,28 @@ def factory_reset(session: Session, servo_id: int, keep: str, backup: Path) -> D
     return {"id": servo_id, "option": option, "keep": keep, "new_id": target["id"], "baud": target["baud"], "backup": str(backup), "found_after_s": round(took, 3)}
 
 
-def reboot(session: Session, servo_ids: Sequence[int]) -> List[Dict[str, Any]]:
-    """Reboot each servo and time how long until it answers again."""
+def reboot(session: Session, servo_ids: Sequence[int], failures: Optional[List[Tuple[int, DxlError]]] = None) -> List[Dict[str, Any]]:
+    """Reboot each servo and time how long until it answers again.
+
+    With ``failures`` (a list), a servo that does not answer (before or after
+    its reboot) gets ``"answered_after_s": None`` and the ``error``, and the
+    others are still rebooted. A port error is always raised.
+    """
     results = []
     for servo_id in servo_ids:
-        session.info(servo_id)
-        started = time.monotonic()
-        session.bus.reboot(servo_id)
-        took = _wait_for(session, servo_id, REBOOT_WAIT_S)
-        if took is None:
-            raise NoReplyError(f"ID {servo_id} did not answer within {REBOOT_WAIT_S:.0f} s of the reboot; check power, then 'dxl ping {servo_id}'")
+        try:
+            session.info(servo_id)
+            started = time.monotonic()
+            session.bus.reboot(servo_id)
+            took = _wait_for(session, servo_id, REBOOT_WAIT_S)
+            if took is None:
+                raise NoReplyError(f"ID {servo_id} did not answer within {REBOOT_WAIT_S:.0f} s of the reboot; check power, then 'dxl ping {servo_id}'")
+        except DxlError as error:
+            if failures is None or isinstance(error, PortError):
+                raise
+            failures.append((servo_id, error))
+            results.append({"id": servo_id, "answered_after_s": None, "error": str(error)})
+            continue
         results.append({"id": servo_id, "answered_after_s": round(time.monotonic() - started, 3)})
     return results
 

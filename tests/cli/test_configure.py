@@ -182,6 +182,16 @@ def test_reboot_resets_ram_and_reports_time(dxl):
     assert dxl.json("read", "1", "Torque Enable")[0]["value"] == 0
 
 
+def test_reboot_goes_on_past_a_silent_servo(dxl):
+    result = dxl("reboot", "1", "9", "2", "--json", "--verbose")
+    assert result.exit_code == 3
+    records = json.loads(result.stdout)
+    assert [(r["id"], r["answered_after_s"] is not None) for r in records] == [(1, True), (9, False), (2, True)]
+    assert records[1]["error"].startswith("no status packet from ID 9")
+    assert stderr_of(result).count(":: Reboot ID") == 2  # 1 and 2 rebooted; 9 was never sent one
+    assert stderr_of(result).strip().splitlines()[-1].startswith("Error: no status packet from ID 9 ")
+
+
 def test_clear_explains_result_fail_while_moving(tmp_path, dxl):
     bus = tmp_path / "b.yaml"
     bus.write_text("servos:\n  - {id: 1, model: XM430-W350, values: {Profile Velocity: 20}}\n")
