@@ -135,6 +135,11 @@ their models differ. `--units` adds the value in its unit; coded values get
 their meaning (baud code as a rate, operating mode by name, hardware error
 bits by name, torque on/off). `--watch [SECONDS]` repeats until Ctrl-C
 (`--count N` stops after N samples; with `--json`, one NDJSON line per sample).
+After a first good sample, a sample that gets no usable reply (a lost or
+garbled reply on a noisy line) is shown as failed (with `--json`:
+`"values": []` and its `"error"`) and the watch goes on; at the end the exit
+code is 3 and one line says how many samples failed. A first sample that
+fails, or the port failing, ends the watch at once.
 A servo whose status carries the Alert bit gets a warning naming its
 Hardware Error Status bits.
 EOF

@@ -44,4 +44,8 @@ def read(ids: List[int], items: Tuple[str, ...], units: bool, fast: bool, watch:
             render.item_values(records, units)
         render.alerts(settings, alert_report(session))
         return
-    render.watch(lambda: read_items(session, ids, items, fast=fast, units=units), watch, units, settings.json, count)
+    failed = render.watch(lambda: read_items(session, ids, items, fast=fast, units=units), watch, units, settings.json, count)
+    if failed:
+        from dxlcli.errors import CommunicationError
+
+        raise CommunicationError(f"{len(failed)} sample(s) got no usable reply; the last: {failed[-1]}")

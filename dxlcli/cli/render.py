@@ -198,10 +198,20 @@ def dump_table(dump: Dict[str, Any]) -> None:
     table(title, ["Addr", "Item", "Access", "Area", "Value", "In units", "Meaning", "Initial"], rows, {"Addr": "right", "Value": "right", "In units": "right", "Initial": "right"})
 
 
-def watch(sample: Any, interval: float, units: bool, as_json: bool, count: Optional[int] = None) -> None:
-    """Read again every ``interval`` seconds until Ctrl-C: a live table, or NDJSON lines."""
+def watch(sample: Any, interval: float, units: bool, as_json: bool, count: Optional[int] = None) -> List[str]:
+    """Read again every ``interval`` seconds until Ctrl-C: a live table, or NDJSON lines.
+
+    After a first good sample, one that gets no usable reply
+    (CommunicationError: a lost or garbled reply on a noisy bus) is shown as
+    failed and the watch goes on; the messages of those samples are returned.
+    A first sample that fails, or any other error (the port gone, a bad
+    item), ends the watch.
+    """
     import time
 
+    from dxlcli.errors import CommunicationError
+
+    failed: List[str] = []
     live = None
     try:
         if not as_json and use_color():
@@ -210,14 +220,27 @@ def watch(sample: Any, interval: float, units: bool, as_json: bool, count: Optio
             live = Live(auto_refresh=False)
             live.start()
         taken = 0
+        last: Any = None
         while count is None or taken < count:
             taken += 1
             started = time.monotonic()
-            records = sample()
+            try:
+                records, problem = sample(), None
+            except CommunicationError as error:
+                if taken == 1:
+                    raise  # nothing ever answered: a wrong ID or rate, not a noisy line
+                records, problem = None, str(error)
+                failed.append(problem)
             if as_json:
-                emit_json_line({"time": round(time.time(), 3), "values": records})
+                line: Dict[str, Any] = {"time": round(time.time(), 3), "values": records if records is not None else []}
+                if problem is not None:
+                    line["error"] = problem
+                emit_json_line(line)
             elif live is not None:
-                live.update(_rich_values(records, units), refresh=True)
+                last = records if records is not None else last
+                live.update(_rich_values(last or [], units, problem), refresh=True)
+            elif problem is not None:
+                click.echo(f"sample failed: {problem}")
             else:
                 click.echo("  ".join(f"ID {r['id']} {r['item']}={r['value']}" for r in records))
             if count is None or taken < count:
@@ -227,12 +250,14 @@ def watch(sample: Any, interval: float, units: bool, as_json: bool, count: Optio
     finally:
         if live is not None:
             live.stop()
+    return failed
 
 
-def _rich_values(records: Sequence[Dict[str, Any]], units: bool) -> Any:
+def _rich_values(records: Sequence[Dict[str, Any]], units: bool, problem: Optional[str] = None) -> Any:
     from rich.table import Table
 
-    grid = Table(header_style="bold")
+    # a failed sample keeps the last values on screen, with why this one failed under them
+    grid = Table(header_style="bold", caption=f"last sample failed: {problem}" if problem else None, caption_style="red")
     for column in ["ID", "Item", "Value"] + (["In units"] if units else []):
         grid.add_column(column)
     for r in records:

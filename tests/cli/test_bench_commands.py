@@ -149,6 +149,24 @@ def test_read_watch_counts_samples(dxl):
     assert len(lines) == 3 and all(sample["values"][0]["value"] == 2048 for sample in lines)
 
 
+def test_read_watch_goes_on_past_a_lost_reply_and_says_so(dxl, bench):
+    # 30 % of packets dropped, seeded: some samples fail even after the retries
+    result = dxl("read", "1", "Present Position", "--watch", "0.02", "--count", "40", "--json", port=f"sim://{bench}?drop=0.3&seed=3")
+    lines = [json.loads(line) for line in result.stdout.splitlines()]
+    assert len(lines) == 40
+    failed = [line for line in lines if "error" in line]
+    assert failed and all(line["values"] == [] for line in failed)
+    assert all(line["values"][0]["value"] == 2048 for line in lines if "error" not in line)
+    assert result.exit_code == 3
+    assert stderr_of(result).startswith(f"Error: {len(failed)} sample(s) got no usable reply; the last: no status packet from ID 1 ")
+
+
+def test_read_watch_of_a_servo_that_never_answers_stops_at_once(dxl):
+    result = dxl("read", "1,9", "Present Position", "--watch", "0.02", "--count", "5", "--json")
+    assert result.exit_code == 3 and result.stdout == ""
+    assert stderr_of(result).startswith("Error: no status packet from ID 9 ")
+
+
 def test_write_raw_and_unit_values(dxl):
     assert dxl("torque", "1", "on").exit_code == 0
     records = dxl.json("write", "1", "Goal Position", "1000", "Profile Velocity", "30rpm", "--verify")
