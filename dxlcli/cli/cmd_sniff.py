@@ -81,11 +81,9 @@ def sniff(
             pass
         except frames.PortLost as error:
             lost = error
-        try:
-            for entry in run.entries(sniffer.finish()):
-                writer.write(entry)
-        except frames.PortLost as error:
-            lost = lost or error
+        for entry in run.entries(sniffer.finish()):
+            writer.write(entry)
+        lost = lost or sniffer.lost
         writer.close()
         if summary:
             (render.emit_json_line if settings.json else render.capture_summary)(run.summary())

@@ -91,7 +91,8 @@ class Sniffer:
     unanswered instruction is reported without waiting for the next one.
 
     Raises (from ``records``): PortLost when the port fails mid-listen; the
-    records decoded until then have been handed out, ``finish()`` gives the rest.
+    records decoded until then have been handed out, ``finish()`` gives the rest
+    (and sets ``lost`` if the failure came only while it drained).
     """
 
     def __init__(self, port: Any, save: Any = None, idle_s: float = 0.25, clock: Callable[[], float] = time.monotonic,
@@ -107,6 +108,7 @@ class Sniffer:
         self._last_flush = self.started
         self.reader = PortReader(self.port, clock, on_data=self._heard, max_backlog=max_backlog)
         self._reading = False
+        self.lost: Optional[PortLost] = None  # set by finish() when the port had failed
 
     @property
     def dropped(self) -> int:
@@ -146,19 +148,19 @@ class Sniffer:
                 yield ready.popleft()
 
     def finish(self) -> List[Record]:
-        """Stop listening; what was read but not yet handed out, decoded.
-
-        Raises PortLost if the port failed and that was not yet raised.
-        """
+        """Stop listening; what was read but not yet handed out, decoded. Never raises
+        PortLost: a port failure not yet raised by ``records`` is left in ``lost``."""
         self.reader.stop()
         rest = list(self._ready)
         self._ready.clear()
         try:
-            rest += list(self._decode(self.reader.chunks(drain=True)))
-        finally:
-            rest += self.stream.close()
-            if self.save is not None:
-                self.save.flush()
+            for record in self._decode(self.reader.chunks(drain=True)):
+                rest.append(record)
+        except PortLost as error:
+            self.lost = error
+        rest += self.stream.close()
+        if self.save is not None:
+            self.save.flush()
         return rest
 
 

@@ -251,3 +251,16 @@ def test_sniff_says_when_decoding_fell_behind(monkeypatch, tmp_path):
     assert "packets: 10 (10 instructions" in result.stdout  # the ten that fitted in the backlog
     rows = [line for line in saved.read_text().splitlines()[2:] if line]
     assert len(rows) == 50  # every byte was saved, decoded or not
+
+
+def test_finish_keeps_what_it_decoded_when_the_port_failure_comes_while_draining():
+    from dxlcli.protocol import StatusPacket, encode_status
+
+    heard = [encode(b.ping(1)), encode_status(StatusPacket(1, 0, bytes([0xFC, 0x03, 0x30])))]
+    sniffer = frames.Sniffer(Unplugged(heard))
+    sniffer.reader.start()
+    sniffer.reader._thread.join(5)  # read both chunks, then the failure; nothing decoded yet
+    rest = sniffer.finish()
+    assert [record.event.raw for record in rest] == heard
+    assert rest[1].reply_to == rest[0].index
+    assert isinstance(sniffer.lost, frames.PortLost) and "returned no data" in str(sniffer.lost)
