@@ -46,10 +46,10 @@ def resolve(session: Session, servo_id: int, spec: str) -> Tuple[Optional[Contro
     return table, table.item(spec)
 
 
-Failures = List[Tuple[int, DxlError]]
+Failures = List[Tuple[int, DxlError]]  # (servo ID, its error): for commands that go on past one servo
 
 
-def _collect(failures: Optional[Failures], servo_id: int, error: DxlError) -> None:
+def collect_failure(failures: Optional[Failures], servo_id: int, error: DxlError) -> None:
     """Keep going past one servo's failure when the caller collects them; a port failure always stops."""
     if failures is None or isinstance(error, PortError):
         raise error
@@ -70,7 +70,7 @@ def ping_ids(session: Session, ids: Sequence[int], failures: Optional[Failures] 
         try:
             reply: PingReply = session.bus.ping(servo_id)
         except DxlError as error:
-            _collect(failures, servo_id, error)
+            collect_failure(failures, servo_id, error)
             out.append({"id": servo_id, "model": None, "model_number": None, "firmware": None, "alert": None,
                         "answered": False, "error": str(error)})
             continue
@@ -282,7 +282,7 @@ def set_torque(session: Session, ids: Sequence[int], on: bool, failures: Optiona
             if back != int(on):
                 raise VerifyError(f"ID {servo_id}: Torque Enable reads {back} after writing {int(on)}")
         except DxlError as error:
-            _collect(failures, servo_id, error)
+            collect_failure(failures, servo_id, error)
             out.append({"id": servo_id, "torque": None, "error": str(error)})
             continue
         out.append({"id": servo_id, "torque": bool(back)})

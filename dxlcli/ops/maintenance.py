@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import time
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence
 
-from dxlcli.errors import BadReplyError, DeviceError, DxlError, InputError, NoReplyError, PortError
-from dxlcli.ops.backups import backup_servo
+from dxlcli.errors import BadReplyError, DeviceError, DxlError, InputError, NoReplyError
+from dxlcli.ops.items import Failures, collect_failure
 from dxlcli.ops.session import Session
 from dxlcli.ops.targets import format_baud
 from dxlcli.protocol import BROADCAST_ID
@@ -92,7 +92,7 @@ def factory_reset(session: Session, servo_id: int, keep: str, backup: Path) -> D
     return {"id": servo_id, "option": option, "keep": keep, "new_id": target["id"], "baud": target["baud"], "backup": str(backup), "found_after_s": round(took, 3)}
 
 
-def reboot(session: Session, servo_ids: Sequence[int], failures: Optional[List[Tuple[int, DxlError]]] = None) -> List[Dict[str, Any]]:
+def reboot(session: Session, servo_ids: Sequence[int], failures: Optional[Failures] = None) -> List[Dict[str, Any]]:
     """Reboot each servo and time how long until it answers again.
 
     With ``failures`` (a list), a servo that does not answer (before or after
@@ -109,9 +109,7 @@ def reboot(session: Session, servo_ids: Sequence[int], failures: Optional[List[T
             if took is None:
                 raise NoReplyError(f"ID {servo_id} did not answer within {REBOOT_WAIT_S:.0f} s of the reboot; check power, then 'dxl ping {servo_id}'")
         except DxlError as error:
-            if failures is None or isinstance(error, PortError):
-                raise
-            failures.append((servo_id, error))
+            collect_failure(failures, servo_id, error)
             results.append({"id": servo_id, "answered_after_s": None, "error": str(error)})
             continue
         results.append({"id": servo_id, "answered_after_s": round(time.monotonic() - started, 3)})
