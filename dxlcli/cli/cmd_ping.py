@@ -7,7 +7,8 @@ from typing import List, Tuple
 import click
 
 from dxlcli.cli.context import app
-from dxlcli.cli.options import common_options, raise_failures
+from dxlcli.cli.options import common_options
+from dxlcli.cli.outcomes import report_each
 from dxlcli.cli.types import IdList
 
 
@@ -33,13 +34,12 @@ def ping(ids: Tuple[List[int], ...]) -> None:
     flat = [i for group in ids for i in group]
     failures: list = []
     records = ping_ids(settings.session(), flat, failures)
-    if len(failures) < len(records):  # someone answered: show them before the error
-        if settings.json:
-            render.emit_json(records)
-        else:
-            render.table(None, ["ID", "Model", "Number", "Firmware"], [_row(r) for r in records], {"ID": "right", "Number": "right", "Firmware": "right"})
-        render.alerts(settings, alert_report(settings.session()))
-    raise_failures(failures)
+    report_each(
+        records,
+        failures,
+        lambda shown: render.table(None, ["ID", "Model", "Number", "Firmware"], [_row(r) for r in shown], {"ID": "right", "Number": "right", "Firmware": "right"}),
+        after=lambda: render.alerts(settings, alert_report(settings.session())),
+    )
 
 
 def _row(record: dict) -> list:

@@ -7,7 +7,8 @@ from typing import Tuple
 import click
 
 from dxlcli.cli.context import app
-from dxlcli.cli.options import common_options, raise_failures
+from dxlcli.cli.options import common_options
+from dxlcli.cli.outcomes import report_each
 
 
 @click.command()
@@ -31,15 +32,13 @@ def reboot(targets: Tuple[str, ...]) -> None:
         ids = sorted(taken_ids(session))
     else:
         ids = [i for t in targets for i in parse_ids(t)]
+    def lines(results: list) -> None:
+        for r in results:
+            if r["answered_after_s"] is None:
+                render.emit_text(f"ID {r['id']}: failed")
+            else:
+                render.emit_text(f"ID {r['id']} rebooted, answering again after {r['answered_after_s'] * 1000:.0f} ms")
+
     failures: list = []
     results = do_reboot(session, ids, failures)
-    if len(failures) < len(results):  # some were rebooted: show them before the error
-        if settings.json:
-            render.emit_json(results)
-        else:
-            for r in results:
-                if r["answered_after_s"] is None:
-                    render.emit_text(f"ID {r['id']}: failed")
-                else:
-                    render.emit_text(f"ID {r['id']} rebooted, answering again after {r['answered_after_s'] * 1000:.0f} ms")
-    raise_failures(failures)
+    report_each(results, failures, lines)

@@ -7,7 +7,8 @@ from typing import List
 import click
 
 from dxlcli.cli.context import app
-from dxlcli.cli.options import common_options, raise_failures
+from dxlcli.cli.options import common_options
+from dxlcli.cli.outcomes import report_each
 from dxlcli.cli.types import IdList
 
 
@@ -26,16 +27,11 @@ def torque(ids: List[int], state: str) -> None:
     from dxlcli.cli import render
     from dxlcli.ops.items import set_torque
 
-    settings = app()
+    def lines(records: list) -> None:
+        for record in records:
+            state = "failed, torque unknown" if record["torque"] is None else f"torque {'on' if record['torque'] else 'off'}"
+            render.emit_text(f"ID {record['id']}: {state}")
+
     failures: list = []
-    records = set_torque(settings.session(), ids, state == "on", failures)
-    if len(failures) < len(records):  # some were switched: show them before the error
-        if settings.json:
-            render.emit_json(records)
-        else:
-            for record in records:
-                if record["torque"] is None:
-                    render.emit_text(f"ID {record['id']}: failed, torque unknown")
-                else:
-                    render.emit_text(f"ID {record['id']}: torque {'on' if record['torque'] else 'off'}")
-    raise_failures(failures)
+    records = set_torque(app().session(), ids, state == "on", failures)
+    report_each(records, failures, lines)

@@ -7,7 +7,7 @@ and after it (``dxl scan --port X``); the later one wins.
 
 from __future__ import annotations
 
-from typing import Any, Callable, List, Tuple
+from typing import Any, Callable
 
 import click
 
@@ -110,21 +110,3 @@ def confirm(question: str) -> None:
     if line.strip().lower() not in ("y", "yes"):
         raise DxlError("not confirmed: nothing was changed")
 
-
-def raise_failures(failures: List[Tuple[int, Any]]) -> None:
-    """After the servos that worked were shown: the error of those that did not.
-
-    One failure is raised as it is; several as one line naming every ID, with
-    the first one's message and exit code.
-    """
-    if not failures:
-        return
-    first = failures[0][1]
-    if len(failures) == 1:
-        raise first
-    from dxlcli.errors import DxlError
-
-    ids = ", ".join(str(servo_id) for servo_id, _ in failures)
-    combined = DxlError(f"IDs {ids} failed; the first: {first}")
-    combined.exit_code = first.exit_code
-    raise combined
