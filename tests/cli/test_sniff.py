@@ -10,6 +10,7 @@ of one half-duplex line, as a second adapter on a real bus would.
 """
 
 import json
+import re
 import threading
 import time
 
@@ -205,7 +206,6 @@ class Unplugged:
 
 def test_sniff_when_the_adapter_is_unplugged_decodes_what_it_heard_and_exits_4(monkeypatch, tmp_path):
     from dxlcli.cli import cli
-
     from dxlcli.protocol import StatusPacket, encode_status
 
     heard = [encode(b.ping(1)), encode_status(StatusPacket(1, 0, bytes([0xFC, 0x03, 0x30])))]  # a ping and its reply
@@ -219,7 +219,8 @@ def test_sniff_when_the_adapter_is_unplugged_decodes_what_it_heard_and_exits_4(m
     assert summary["packets"] == 2
     message = stderr_of(result).strip().splitlines()[-1]
     assert message.startswith("Error: port loop:// failed while listening: device reports readiness to read but returned no data")
-    assert message.endswith(f"is the adapter still plugged in? 24 bytes heard in {message.split(' heard in ')[1].split(' s')[0]} s; saved to {saved}")
+    assert re.search(r"; is the adapter still plugged in\? 24 bytes heard in \d+\.\d s; saved to ", message)
+    assert message.endswith(f"saved to {saved}")
     assert "Traceback" not in stderr_of(result)
     assert saved.read_text().count("\n") >= 4  # comment, header, two rows of bytes
 
