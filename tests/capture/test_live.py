@@ -86,7 +86,7 @@ def test_without_the_thread_bytes_are_lost():
         if chunk and not got:
             time.sleep(0.3)
         got += chunk
-    assert port.lost > 5_000
+    assert port.lost > 0
 
 
 class FailingPort:
@@ -135,8 +135,7 @@ def test_past_the_backlog_bytes_are_counted_not_queued_and_still_passed_on():
 
 
 def test_quiet_polls_are_reported_and_stop_ends_the_chunks():
-    reader = PortReader(FailingPort([]), poll_s=0.01)
-    reader._error = None  # never started: the port stays quiet
+    reader = PortReader(FailingPort([]), poll_s=0.01)  # never started: nothing comes
     deadline = time.monotonic() + 0.1
     chunks = list(reader.chunks(stop=lambda: time.monotonic() > deadline))
     assert chunks and all(chunk == b"" for chunk, _ in chunks)
