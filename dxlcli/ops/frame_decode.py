@@ -35,6 +35,10 @@ from dxlcli.protocol.parser import BAD_CRC
 
 from dxlcli.ops.frame_build import Entry, ItemNamer
 
+# enum members bound once: _summary asks for them per packet
+_WRITE, _REG_WRITE, _READ = int(Instruction.WRITE), int(Instruction.REG_WRITE), int(Instruction.READ)
+_FACTORY_RESET, _CLEAR, _SYNC_READ = int(Instruction.FACTORY_RESET), int(Instruction.CLEAR), int(Instruction.SYNC_READ)
+
 # ---------------------------------------------------------------- decode
 # A namer (ops.naming.StreamNamer) answers, per ID: the item name of a span
 # (__call__), the item's signed value (value), everything at once for the JSON
@@ -81,16 +85,16 @@ def _summary(packet: Packet, fields: Dict[str, Any], namer: Optional[ItemNamer])
         return head if packet.error else f"{head}: ok"
     title = packet.title
     code = packet.instruction
-    if code in (Instruction.WRITE, Instruction.REG_WRITE) and "address" in fields:
+    if (code == _WRITE or code == _REG_WRITE) and "address" in fields:
         target = fields.get("item") or f"address {fields['address']}"
-        tail = " (held until Action)" if code == Instruction.REG_WRITE else ""
+        tail = " (held until Action)" if code == _REG_WRITE else ""
         return f"{title} {target} = {_shown(fields)} to {who}{tail}"
-    if code == Instruction.READ and "address" in fields:
+    if code == _READ and "address" in fields:
         label = _label(fields["address"], fields["length"], packet.servo_id, namer, fields)
         return f"Read {label}, {fields['length']} bytes, from {who}"
-    if code == Instruction.FACTORY_RESET and "option" in fields:
+    if code == _FACTORY_RESET and "option" in fields:
         return f"Factory Reset {who}: {fields['option_name'] or 'unknown option'}"
-    if code == Instruction.CLEAR:
+    if code == _CLEAR:
         return f"Clear multi-turn of {who}"
     if "ids" in fields:
         ids = ", ".join(str(i) for i in fields["ids"])
@@ -155,9 +159,9 @@ def _read_layout(request: InstructionPacket) -> Optional[Dict[int, Tuple[int, in
     fields, problem = decode_fields(request)
     layout = None
     if problem is None:
-        if request.instruction == Instruction.READ:
+        if request.instruction == _READ:
             layout = {request.servo_id: (fields["address"], fields["length"])}
-        elif request.instruction == Instruction.SYNC_READ:
+        elif request.instruction == _SYNC_READ:
             layout = {i: (fields["address"], fields["length"]) for i in fields["ids"]}
         else:
             layout = {r["id"]: (r["address"], r["length"]) for r in fields["reads"]}

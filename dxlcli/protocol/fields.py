@@ -52,51 +52,63 @@ def _address_length(params: bytes) -> Fields:
     return {"address": _u16(params, 0), "length": _u16(params, 2)}
 
 
+def _no_params(params: bytes) -> Tuple[Fields, Optional[str]]:
+    return _fixed(params, 0, {})
+
+
+def _read(params: bytes) -> Tuple[Fields, Optional[str]]:
+    if len(params) != 4:
+        return {}, f"expected 4 parameter bytes (address, length), got {len(params)}"
+    return _address_length(params), None
+
+
+def _write(params: bytes) -> Tuple[Fields, Optional[str]]:
+    if len(params) < 3:
+        return {}, f"expected an address and at least one data byte, got {len(params)} bytes"
+    return {"address": _u16(params, 0), "length": len(params) - 2, **_data_fields(params[2:])}, None
+
+
+def _factory_reset(params: bytes) -> Tuple[Fields, Optional[str]]:
+    if len(params) != 1:
+        return {}, f"expected 1 option byte, got {len(params)}"
+    option = params[0]
+    fields = {"option": option, "option_name": FACTORY_RESET_OPTIONS.get(option)}
+    return fields, None if option in FACTORY_RESET_OPTIONS else f"unknown option 0x{option:02X}"
+
+
+def _clear(params: bytes) -> Tuple[Fields, Optional[str]]:
+    if not params:
+        return {}, "no option byte"
+    fields = {"option": params[0], "key": hex_bytes(params[1:])}
+    if params[0] == CLEAR_MULTI_TURN:
+        fields["meaning"] = "reset multi-turn revolutions"
+        ok = params[1:] == CLEAR_MULTI_TURN_KEY
+        return fields, None if ok else "the multi-turn clear key is not 44 58 4C 22"
+    return fields, None
+
+
+def _sync_read(params: bytes) -> Tuple[Fields, Optional[str]]:
+    if len(params) < 5:
+        return {}, "expected address, length and at least one ID"
+    fields = {**_address_length(params), "ids": list(params[4:])}
+    return fields, _duplicates(fields["ids"])
+
+
+def _bulk_read(params: bytes) -> Tuple[Fields, Optional[str]]:
+    if not params or len(params) % 5:
+        return {}, f"expected 5 bytes per device (ID, address, length), got {len(params)}"
+    reads = [
+        {"id": params[i], "address": _u16(params, i + 1), "length": _u16(params, i + 3)}
+        for i in range(0, len(params), 5)
+    ]
+    return {"reads": reads}, _duplicates([r["id"] for r in reads])
+
+
 def _decode_instruction(packet: InstructionPacket) -> Tuple[Fields, Optional[str]]:
-    code, params = packet.instruction, packet.params
-    if code in (Instruction.PING, Instruction.ACTION, Instruction.REBOOT):
-        return _fixed(params, 0, {})
-    if code == Instruction.READ:
-        if len(params) != 4:
-            return {}, f"expected 4 parameter bytes (address, length), got {len(params)}"
-        return _address_length(params), None
-    if code in (Instruction.WRITE, Instruction.REG_WRITE):
-        if len(params) < 3:
-            return {}, f"expected an address and at least one data byte, got {len(params)} bytes"
-        return {"address": _u16(params, 0), "length": len(params) - 2, **_data_fields(params[2:])}, None
-    if code == Instruction.FACTORY_RESET:
-        if len(params) != 1:
-            return {}, f"expected 1 option byte, got {len(params)}"
-        option = params[0]
-        fields = {"option": option, "option_name": FACTORY_RESET_OPTIONS.get(option)}
-        return fields, None if option in FACTORY_RESET_OPTIONS else f"unknown option 0x{option:02X}"
-    if code == Instruction.CLEAR:
-        if not params:
-            return {}, "no option byte"
-        fields = {"option": params[0], "key": hex_bytes(params[1:])}
-        if params[0] == CLEAR_MULTI_TURN:
-            fields["meaning"] = "reset multi-turn revolutions"
-            ok = params[1:] == CLEAR_MULTI_TURN_KEY
-            return fields, None if ok else "the multi-turn clear key is not 44 58 4C 22"
-        return fields, None
-    if code in (Instruction.SYNC_READ, Instruction.FAST_SYNC_READ):
-        if len(params) < 5:
-            return {}, "expected address, length and at least one ID"
-        fields = {**_address_length(params), "ids": list(params[4:])}
-        return fields, _duplicates(fields["ids"])
-    if code == Instruction.SYNC_WRITE:
-        return _decode_sync_write(params)
-    if code in (Instruction.BULK_READ, Instruction.FAST_BULK_READ):
-        if not params or len(params) % 5:
-            return {}, f"expected 5 bytes per device (ID, address, length), got {len(params)}"
-        reads = [
-            {"id": params[i], "address": _u16(params, i + 1), "length": _u16(params, i + 3)}
-            for i in range(0, len(params), 5)
-        ]
-        return {"reads": reads}, _duplicates([r["id"] for r in reads])
-    if code == Instruction.BULK_WRITE:
-        return _decode_bulk_write(params)
-    return {"data": hex_bytes(params)}, None
+    decode = _DECODERS.get(packet.instruction)  # a dict, not an if-chain: decoding captures asks per packet
+    if decode is None:
+        return {"data": hex_bytes(packet.params)}, None
+    return decode(packet.params)
 
 
 def _duplicates(ids: List[int]) -> Optional[str]:
@@ -198,6 +210,24 @@ def _decode_fast_status(
         for slot in reply.slots
     ]
     return fields, reply.problem
+
+
+_DECODERS = {
+    int(Instruction.PING): _no_params,
+    int(Instruction.ACTION): _no_params,
+    int(Instruction.REBOOT): _no_params,
+    int(Instruction.READ): _read,
+    int(Instruction.WRITE): _write,
+    int(Instruction.REG_WRITE): _write,
+    int(Instruction.FACTORY_RESET): _factory_reset,
+    int(Instruction.CLEAR): _clear,
+    int(Instruction.SYNC_READ): _sync_read,
+    int(Instruction.FAST_SYNC_READ): _sync_read,
+    int(Instruction.SYNC_WRITE): _decode_sync_write,
+    int(Instruction.BULK_READ): _bulk_read,
+    int(Instruction.FAST_BULK_READ): _bulk_read,
+    int(Instruction.BULK_WRITE): _decode_bulk_write,
+}
 
 
 def decode_fields(packet: Packet, request: Optional[InstructionPacket] = None) -> Tuple[Fields, Optional[str]]:
