@@ -45,6 +45,13 @@ unknown without saying where it was last seen and how to recover (`dxl
 reset ID --keep id` brings it back to the factory rate). Before a rate many
 USB adapters cannot do (above 4.5 Mbps), or one that leaves other servos at
 the old rate, it warns and asks.
+
+`all` (here, and in `reboot all`, `dump all` and `set-id --assign-next`) is
+every servo that answers one broadcast ping. When that ping gets bytes that
+form no packet, or an ID answers twice, the command refuses and changes
+nothing (exit 3): two servos sharing an ID collide, so the list would leave
+them out (`set-baud all` would have moved every servo but those two).
+`dxl doctor` finds them.
 EOF
 run dxl set-baud 1 2M
 run dxl set-baud 1 10.5M --yes

@@ -31,15 +31,15 @@ def dump(ids: Union[List[int], str], area: Optional[str], fmt: Optional[str]) ->
     """
     from dxlcli.cli import render
     from dxlcli.ops.dump import dump_document, dump_servo, dump_yaml
-    from dxlcli.ops.scan import broadcast_window
+    from dxlcli.ops.identity import taken_ids
 
     settings = app()
     session = settings.session()
     if ids == "all":
         bus = session.bus
-        found = bus.broadcast_ping(broadcast_window(252, bus.baud, bus.latency_s))
-        ids = sorted(found.replies)
-        for reply in found.replies.values():
+        found = taken_ids(session)  # refuses a collision: a dump of "all" must not miss two servos sharing an ID
+        ids = sorted(found)
+        for reply in found.values():
             session.remember(reply)
         if not ids:
             from dxlcli.errors import NoReplyError

@@ -51,10 +51,32 @@ def _answers_at(session: Session, servo_id: int, tries: int = CONFIRM_TRIES) -> 
     return reply, corrupt[servo_id]
 
 
-def taken_ids(session: Session) -> Dict[int, PingReply]:
-    """Every ID answering a broadcast ping at the current rate."""
+def taken_ids(session: Session, strict: bool = True) -> Dict[int, PingReply]:
+    """Every ID answering a broadcast ping at the current rate.
+
+    ``strict``: refuse to answer when the ping got bytes that form no packet, or
+    an ID answered twice. Two servos sharing an ID collide, so a list taken
+    then would leave them out, and "all" (set-baud, reboot, dump) or the next
+    free ID would silently be wrong.
+
+    Raises:
+        BadReplyError: (``strict``) a collision or noise during the ping.
+    """
     bus = session.bus
-    return dict(bus.broadcast_ping(broadcast_window(MAX_ID, bus.baud, bus.latency_s)).replies)
+    found = bus.broadcast_ping(broadcast_window(MAX_ID, bus.baud, bus.latency_s))
+    if strict and found.duplicates:
+        ids = ", ".join(map(str, sorted(set(found.duplicates))))
+        raise BadReplyError(
+            f"ID {ids} answered a broadcast ping at {format_baud(bus.baud)} on {bus.url} twice: two servos share it; "
+            "nothing was changed; connect them one at a time and 'dxl set-id' one"
+        )
+    if strict and found.bad:
+        size = sum(len(bad.raw) for bad in found.bad)
+        raise BadReplyError(
+            f"a broadcast ping at {format_baud(bus.baud)} on {bus.url} got {size} byte(s) that form no packet: two servos may "
+            "share an ID, or the line is noisy, so the list of servos may be short; nothing was changed; run 'dxl doctor'"
+        )
+    return dict(found.replies)
 
 
 def next_free_id(taken: Sequence[int], start: int = 1) -> int:
@@ -146,7 +168,7 @@ def baud_warnings(session: Session, servo_ids: Sequence[int], rate: int) -> List
     warnings = []
     if rate > ADAPTER_SAFE_MAX:
         warnings.append(f"{format_baud(rate)} is beyond what many USB adapters can do (the U2D2 reaches 6 Mbps); if the port cannot follow, the servo will seem lost")
-    others = sorted(i for i in taken_ids(session) if i not in servo_ids)
+    others = sorted(i for i in taken_ids(session, strict=False) if i not in servo_ids)  # a hint: a short list is no harm
     if others:
         ids = ", ".join(map(str, others))
         who = f"ID {ids} stays" if len(others) == 1 else f"IDs {ids} stay"

@@ -222,6 +222,43 @@ def test_doctor_finds_duplicate_ids(tmp_path, dxl):
     assert "ID 4 gets colliding replies: two servos share it" in result.stdout
 
 
+TWINS = "servos:\n  - {id: 1, model: XM430-W350}\n  - {id: 2, model: XM430-W350}\n  - {id: 2, model: XM430-W210}\n"
+
+
+@pytest.mark.parametrize("command", [["set-baud", "all", "1M", "--yes"], ["reboot", "all"], ["dump", "all"], ["set-id", "1", "--assign-next", "--yes"]])
+def test_commands_over_all_servos_refuse_a_broadcast_with_collisions(tmp_path, dxl, command):
+    # two servos share ID 2: their replies collide, so a list from the broadcast would leave them out
+    bus = tmp_path / "twins.yaml"
+    bus.write_text(TWINS)
+    before = bus.read_text()
+    result = dxl(*command, "--verbose", port=f"sim://{bus}")
+    assert result.exit_code == 3
+    message = stderr_of(result).strip().splitlines()[-1]
+    assert message.startswith("Error: a broadcast ping at 57600 bps on sim://") and "byte(s) that form no packet: two servos may share an ID" in message
+    assert message.endswith("nothing was changed; run 'dxl doctor'")
+    assert sent_writes(result) == [] and ":: Reboot" not in stderr_of(result)
+    assert bus.read_text() == before
+
+
+def test_a_servo_answering_twice_is_named(monkeypatch):
+    from dxlcli.bus.client import BroadcastResult
+    from dxlcli.errors import BadReplyError
+    from dxlcli.ops import identity
+
+    class Bus:
+        baud, url, latency_s = 57600, "sim://x", 0.001
+
+        def broadcast_ping(self, window_s):
+            return BroadcastResult(duplicates=[4])
+
+    class Session:
+        bus = Bus()
+
+    with pytest.raises(BadReplyError, match=r"^ID 4 answered a broadcast ping at 57600 bps on sim://x twice: two servos share it; nothing was changed"):
+        identity.taken_ids(Session())
+    assert identity.taken_ids(Session(), strict=False) == {}
+
+
 def test_doctor_names_alert_bits(tmp_path, dxl):
     bus = tmp_path / "hot.yaml"
     bus.write_text("servos:\n  - {id: 1, model: XM430-W350, values: {Hardware Error Status: 36}}\n")
