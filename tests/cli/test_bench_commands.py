@@ -323,3 +323,15 @@ def test_bad_arguments_exit_2_without_traceback(dxl, args):
     result = dxl(*args)
     assert result.exit_code == 2
     assert "Traceback" not in stderr_of(result) + result.stdout
+
+
+def test_watch_table_keeps_the_last_values_and_says_why_a_sample_failed():
+    from rich.console import Console
+
+    from dxlcli.cli.render import _rich_values
+
+    console = Console(width=120, record=True, force_terminal=False)
+    console.print(_rich_values([{"id": 1, "item": "Present Position", "value": 2048}], False, "no status packet from ID 1"))
+    text = " ".join(console.export_text().split())  # the caption wraps to the table's width
+    assert "Present Position" in text and "2048" in text
+    assert "last sample failed: no status packet from ID 1" in text
