@@ -21,6 +21,7 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence
 
 from dxlcli.capture import Record
 from dxlcli.errors import InputError
+from dxlcli.ops.frame_decode import entry_is_clean, record_entry
 from dxlcli.protocol import INSTRUCTIONS, Frame, StatusPacket, instruction_key
 from dxlcli.protocol.parser import BAD_CRC
 
@@ -353,12 +354,15 @@ class DecodeRun:
         self.seen = 0  # records taken
         self.clean = True  # no shown packet failed its CRC or was malformed, no bytes skipped
 
-    def take(self, record: Record) -> Optional[Entry]:
-        from dxlcli.ops.frames import entry_is_clean, record_entry
+    @property
+    def counting_only(self) -> bool:
+        """Nothing to show or filter: records are only counted, no entry is built."""
+        return self.totals is not None and not self.show and not self.selected.active
 
+    def take(self, record: Record) -> Optional[Entry]:
         self.seen += 1
         totals = self.totals
-        if totals is not None and not self.show and not self.selected.active:
+        if self.counting_only:
             totals.add(record)
             if self.clean and not totals.clean:
                 self.clean = False
@@ -374,11 +378,9 @@ class DecodeRun:
 
     def entries(self, records: Iterable[Record]) -> Iterable[Entry]:
         """The entries to show, from ``records`` (consumed even when nothing is shown)."""
-        totals = self.totals
-        if totals is not None and not self.show and not self.selected.active:
-            # counting only: no entries to build, so the records go to the counters in one loop
-            self.seen += totals.add_all(records)
-            self.clean = self.clean and totals.clean
+        if self.counting_only:  # the records go to the counters in one loop
+            self.seen += self.totals.add_all(records)
+            self.clean = self.clean and self.totals.clean
             return
         take = self.take
         for record in records:
