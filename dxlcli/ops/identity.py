@@ -168,7 +168,9 @@ def baud_warnings(session: Session, servo_ids: Sequence[int], rate: int) -> List
     warnings = []
     if rate > ADAPTER_SAFE_MAX:
         warnings.append(f"{format_baud(rate)} is beyond what many USB adapters can do (the U2D2 reaches 6 Mbps); if the port cannot follow, the servo will seem lost")
-    others = sorted(i for i in taken_ids(session, strict=False) if i not in servo_ids)  # a hint: a short list is no harm
+    # its own broadcast, even after 'set-baud all' took one: a second look names a servo whose
+    # reply the first lost, instead of leaving it behind. Lenient: a short list is no harm here.
+    others = sorted(i for i in taken_ids(session, strict=False) if i not in servo_ids)
     if others:
         ids = ", ".join(map(str, others))
         who = f"ID {ids} stays" if len(others) == 1 else f"IDs {ids} stay"
