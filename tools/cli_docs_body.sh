@@ -184,7 +184,9 @@ Error, as a real one would after a power cycle.)
 The whole control table in as few reads as possible (two on an X-series
 servo), every item named and decoded; `*` marks items that differ from their
 initial value. `--area eeprom|ram`, `--format table|yaml|json`. The YAML is
-what `dxl restore` reads; `dump all` takes every servo a broadcast ping finds.
+what `dxl restore` reads; `dump all` takes every servo a broadcast ping finds
+(and refuses when that ping gets colliding replies: two servos sharing an ID
+would be missing from the dump).
 EOF
 run "dxl dump 1 --area eeprom"
 run "dxl dump 2 --format yaml | head -20"

@@ -22,7 +22,8 @@ def dump(ids: Union[List[int], str], area: Optional[str], fmt: Optional[str]) ->
     Every item named and decoded (baud code as a rate, operating mode by name,
     hardware error bits by name); items that differ from their initial value
     are marked with *. The YAML form is what 'dxl restore' reads. IDS may be
-    'all': every servo a broadcast ping finds at --baud.
+    'all': every servo a broadcast ping finds at --baud (refused when that
+    ping gets colliding replies: two servos sharing an ID would be missing).
 
     \b
       dxl dump 1

@@ -24,7 +24,9 @@ def read(ids: List[int], items: Tuple[str, ...], units: bool, fast: bool, watch:
 
     The model of each ID comes from a ping (once per run). Several items on one
     servo are read in one Read; several IDs in one Sync Read (or Bulk Read
-    when their models differ).
+    when their models differ). With --watch, a sample whose reply is lost
+    (after a first good one) is shown as failed and the watch goes on; the
+    exit code is then 3.
 
     \b
       dxl read 1 "Present Position" --units

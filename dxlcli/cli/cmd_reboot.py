@@ -20,6 +20,8 @@ def reboot(targets: Tuple[str, ...]) -> None:
     RAM items return to their initial values (torque off); EEPROM is kept.
     A reboot also clears a hardware alert once its cause is gone. Every ID
     is rebooted even when one does not answer: each is shown, then the error.
+    'all' is every servo a broadcast ping finds; it refuses, rebooting none,
+    when that ping gets colliding replies (two servos sharing an ID).
     """
     from dxlcli.cli import render
     from dxlcli.ops.identity import taken_ids

@@ -20,7 +20,9 @@ def set_baud(target: str, rate: int) -> None:
     Writes the family's code for RATE, switches the port to RATE and pings;
     if the servo is not there it is looked for at the other rates, and the
     message says where it went. Warns (and asks) before a rate many adapters
-    cannot do, or one that splits the bus.
+    cannot do, or one that splits the bus. 'all' refuses, changing nothing,
+    when its broadcast ping gets colliding replies (two servos sharing an ID
+    would be left behind).
 
     \b
       dxl set-baud 1 1M
