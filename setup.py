@@ -6,4 +6,4 @@ so and goes on, and dxlcli runs its pure-Python parser (same events, slower).
 
 from setuptools import Extension, setup
 
-setup(ext_modules=[Extension("_dxlcli_speedups", ["dxlcli/protocol/_speedups.c"], optional=True)])
+setup(ext_modules=[Extension("_dxlcli_speedups", ["dxlcli/protocol/_speedups.c", "dxlcli/ops/_entry_json.c"], optional=True)])

@@ -356,7 +356,8 @@ class EntryWriter:
 
     The JSON list holds one compact object a line (``jq .`` indents it): written
     item by item, so a capture of any size never has to fit in memory, and by
-    json's C encoder (indenting is pure Python, and was 2x slower than the bus).
+    ops.entry_json (json's text, written by the C speed-up when it was built;
+    indenting is pure Python, and was 2x slower than the bus).
     """
 
     def __init__(self, mode: str, flush: bool = False) -> None:
@@ -364,7 +365,9 @@ class EntryWriter:
         self.flush = flush
         self.count = 0
         self.out = sys.stdout  # the stream of this run (a test runner swaps it)
-        self._dumps = json.JSONEncoder(separators=(",", ":")).encode
+        from dxlcli.ops.entry_json import entry_json
+
+        self._dumps = entry_json
 
     def write(self, entry: Dict[str, Any]) -> None:
         out = self.out

@@ -11,11 +11,16 @@
  *
  * tests/protocol/test_speedups.py checks that the two paths give equal
  * events on random, damaged and hostile streams in random chunkings.
+ *
+ * The module also holds compact_json (../ops/_entry_json.c), the JSON writer
+ * of dxlcli.ops.entry_json: one build, one switch (DXLCLI_PURE_PYTHON).
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 
-#define API_VERSION 1
+#define API_VERSION 2
+
+PyObject *compact_json(PyObject *module, PyObject *args); /* ../ops/_entry_json.c */
 
 static PyObject *frame_type, *instruction_type, *status_type, *unstuff_func;
 static PyObject *empty_args;
@@ -248,12 +253,15 @@ static PyMethodDef methods[] = {
      "Append a Frame for each clean packet from buffer[pos:] on; return where the run ends."},
     {"configure", configure, METH_VARARGS,
      "configure(Frame, InstructionPacket, StatusPacket, unstuff): the classes and function to build with."},
+    {"compact_json", compact_json, METH_VARARGS,
+     "compact_json(value, fallback, quote) -> str\n\n"
+     "json.dumps(value, separators=(',', ':')), faster; fallback and quote are json's encoder and string quoting."},
     {"crc16", crc16_py, METH_VARARGS, "crc16(data) -> int: the Protocol 2.0 CRC (for tests)."},
     {NULL, NULL, 0, NULL},
 };
 
 static struct PyModuleDef module_def = {
-    PyModuleDef_HEAD_INIT, "_dxlcli_speedups", "Optional C speed-up of dxlcli's stream parser.", -1, methods,
+    PyModuleDef_HEAD_INIT, "_dxlcli_speedups", "Optional C speed-ups of dxlcli: the stream parser and the entry JSON writer.", -1, methods,
     NULL, NULL, NULL, NULL,
 };
 

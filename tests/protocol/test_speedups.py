@@ -147,10 +147,10 @@ def test_c_crc_equals_python_crc(data):
 
 
 def test_pure_python_when_asked_by_environment():
-    code = "from dxlcli.protocol import accel; print(accel.take_frames is None, accel.status())"
+    code = "from dxlcli.protocol import accel; print(accel.take_frames is None, accel.compact_json is None, accel.status())"
     env = dict(os.environ, **{accel.PURE_ENV: "1"})
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60, check=True)
-    assert done.stdout.strip() == f"True pure Python (disabled by {accel.PURE_ENV})"
+    assert done.stdout.strip() == f"True True pure Python (disabled by {accel.PURE_ENV})"
 
 
 @needs_speedups
@@ -169,11 +169,12 @@ def test_a_build_for_another_api_is_not_trusted(monkeypatch):
     monkeypatch.setitem(sys.modules, "_dxlcli_speedups", OldBuild)
     monkeypatch.delenv(accel.PURE_ENV, raising=False)
     monkeypatch.setattr(accel, "take_frames", accel.take_frames)
+    monkeypatch.setattr(accel, "compact_json", accel.compact_json)
     monkeypatch.setattr(accel, "why_not", accel.why_not)
     from dxlcli.protocol import parser
 
     accel.load(parser.Frame, InstructionPacket, StatusPacket, lambda data: data)
-    assert accel.take_frames is None
+    assert accel.take_frames is None and accel.compact_json is None
     assert "reinstall" in accel.why_not
 
 
@@ -181,11 +182,12 @@ def test_no_build_means_pure_python(monkeypatch):
     monkeypatch.setitem(sys.modules, "_dxlcli_speedups", None)  # import raises ImportError
     monkeypatch.delenv(accel.PURE_ENV, raising=False)
     monkeypatch.setattr(accel, "take_frames", accel.take_frames)
+    monkeypatch.setattr(accel, "compact_json", accel.compact_json)
     monkeypatch.setattr(accel, "why_not", accel.why_not)
     from dxlcli.protocol import parser
 
     accel.load(parser.Frame, InstructionPacket, StatusPacket, lambda data: data)
-    assert accel.take_frames is None and accel.status().startswith("pure Python (not built: ")
+    assert accel.take_frames is None and accel.compact_json is None and accel.status().startswith("pure Python (not built: ")
     assert importlib.import_module("dxlcli.protocol").parse_all(encode(b.ping(3)))[0].packet.servo_id == 3
 
 
