@@ -21,8 +21,8 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence
 
 from dxlcli.capture import Record
 from dxlcli.errors import InputError
-from dxlcli.ops.frame_decode import entry_is_clean, record_entry
-from dxlcli.protocol import INSTRUCTIONS, Frame, StatusPacket, instruction_key
+from dxlcli.ops.frame_decode import entry_is_clean, record_entry, record_problem
+from dxlcli.protocol import BROADCAST_ID, INSTRUCTIONS, Frame, Instruction, StatusPacket, instruction_key
 from dxlcli.protocol.parser import BAD_CRC
 
 Entry = Dict[str, Any]
@@ -92,8 +92,18 @@ def is_error(entry: Entry) -> bool:
     return bool(entry.get("error") or entry.get("missing_replies") or entry.get("unsolicited") or entry.get("retry_of") is not None)
 
 
+# instructions whose fields list IDs of their own (sent to broadcast, but a capture may say otherwise)
+_LISTING_IDS = {int(code) for code in (Instruction.SYNC_READ, Instruction.FAST_SYNC_READ, Instruction.SYNC_WRITE,
+                                       Instruction.BULK_READ, Instruction.FAST_BULK_READ, Instruction.BULK_WRITE)}
+
+
 class EntryFilter:
-    """Selects entries; ``active`` is False when no option was given (everything passes)."""
+    """Selects entries; ``active`` is False when no option was given (everything passes).
+
+    ``skips(record)`` decides some records before their entry is built, which
+    is most of the cost of decoding: with only ``--id`` and ``--errors-only``,
+    a packet of another ID, or a good exchange, is dropped at once.
+    """
 
     def __init__(
         self,
@@ -109,10 +119,37 @@ class EntryFilter:
         self.errors_only = errors_only
         self.namer = namer
         self.active = bool(self.ids or self.instructions or item or errors_only)
+        # --instruction and --item follow the request a status answers: they see every entry
+        self._early = self.active and not self.instructions and item is None
         self.item_checked = False  # whether any entry's ID had a model that knows the item
         self._request: Optional[int] = None  # index of the last instruction, when it matched
         if item is not None and namer is not None:
             namer.check_item(item)
+
+    def skips(self, record: Record) -> bool:
+        """True only when ``self`` would drop the entry of ``record``: decided without building it.
+
+        False leaves the decision to ``__call__`` on the entry. Skipped runs,
+        bad CRCs and ping replies (the namer learns models from them, shown or
+        not) are never decided here.
+        """
+        event = record.event
+        if not self._early or event.__class__ is not Frame:
+            return False
+        packet = event.packet
+        is_status = packet.__class__ is StatusPacket
+        if is_status and record.request is not None and record.request.instruction == Instruction.PING:
+            return False
+        ids = self.ids
+        if ids and packet.servo_id not in ids and packet.servo_id != BROADCAST_ID and (
+            is_status or packet.instruction not in _LISTING_IDS
+        ):
+            return True
+        if self.errors_only:
+            if record.missing or record.unsolicited or record.retry_of is not None or (is_status and packet.error):
+                return False
+            return record_problem(record) is None
+        return False
 
     def _touches_item(self, entry: Entry) -> bool:
         for servo_id, address, length in _spans(entry):
@@ -367,8 +404,11 @@ class DecodeRun:
             if self.clean and not totals.clean:
                 self.clean = False
             return None
+        selected = self.selected
+        if selected.active and selected.skips(record):
+            return None
         entry = record_entry(record, self.namer, self.units)
-        if self.selected.active and not self.selected(entry):
+        if selected.active and not selected(entry):
             return None
         if self.clean and not entry_is_clean(entry):
             self.clean = False

@@ -169,37 +169,81 @@ def _read_layout(request: InstructionPacket) -> Optional[Dict[int, Tuple[int, in
     return layout
 
 
-def _status_fields(packet: StatusPacket, request: Optional[InstructionPacket]) -> Tuple[Dict[str, Any], Optional[str]]:
-    """``decode_fields(packet, request)``, faster for the common case: the reply to a read.
+def _reply_span(packet: StatusPacket, request: InstructionPacket) -> Optional[Tuple[int, int]]:
+    """(address, length) that a good read request asked of this reply's ID; None when it is not such a reply."""
+    if packet.servo_id == BROADCAST_ID or request.instruction not in _READ_CODES:
+        return None
+    layout = _read_layout(request)
+    return layout.get(packet.servo_id) if layout is not None else None
 
-    A Sync Read's six replies would each decode the request twice; here it is
-    decoded once. The result is the same dict (tests/capture compares them).
-    """
-    if request is not None and packet.servo_id != BROADCAST_ID and request.instruction in _READ_CODES:
-        layout = _read_layout(request)
-        span = layout.get(packet.servo_id) if layout is not None else None
+
+def _size_problem(error: int, size: int, span: Tuple[int, int]) -> Optional[str]:
+    return f"{size} data bytes, the request asked for {span[1]}" if error == 0 and size != span[1] else None
+
+
+def record_problem(record: Record) -> Optional[str]:
+    """The ``problem`` the entry of a record of a good packet carries, found without building the entry (filters)."""
+    packet, request = record.event.packet, record.request
+    if packet.__class__ is StatusPacket:
+        span = _reply_span(packet, request) if request is not None else None
         if span is not None:
-            params = packet.params
-            size = len(params)
-            fields = {
-                "error_text": _error_text(packet.error),
-                "address": span[0],
-                "length": size,
-                "data": params.hex(" ").upper(),
-                "value": int.from_bytes(params, "little") if 1 <= size <= 8 else None,
-            }
-            if packet.error == 0 and size != span[1]:
-                return fields, f"{size} data bytes, the request asked for {span[1]}"
-            return fields, None
-    return decode_fields(packet, request)
+            return _size_problem(packet.error, len(packet.params), span)
+        return decode_fields(packet, request)[1]
+    return decode_fields(packet)[1]
+
+
+def _read_reply(packet: StatusPacket, request: InstructionPacket, namer: Any, units: bool) -> Optional[Tuple[Dict[str, Any], Optional[str], str]]:
+    """``(fields, problem, summary)`` of the common case, the reply to a read, in one pass; None for any other.
+
+    The same dict and sentence as decode_fields + _decorate + _summary give
+    (tests/ops compare them): a Sync Read's six replies would each decode the
+    request twice, and name and phrase their value in a dozen calls.
+    """
+    span = _reply_span(packet, request)
+    if span is None:
+        return None
+    servo_id, error, params = packet.servo_id, packet.error, packet.params
+    size = len(params)
+    address = span[0]
+    value = int.from_bytes(params, "little") if 1 <= size <= 8 else None
+    fields = {
+        "error_text": _error_text(error),
+        "address": address,
+        "length": size,
+        "data": params.hex(" ").upper(),
+        "value": value,
+    }
+    problem = _size_problem(error, size, span)
+    shown: Any = value
+    describe = getattr(namer, "describe", None)
+    if describe is not None:
+        described = describe(servo_id, address, size, value, units)
+        if described:
+            fields.update(described)
+            label = f"{described['item']} ({address})"
+            shown = described.get("item_value", value)
+            if described.get("unit_value") is not None:
+                shown = f"{shown} ({described['unit_value']:g} {described['unit']})"
+        else:
+            label = f"address {address}"
+    else:
+        name = namer(servo_id, address, size) if namer else None
+        label = f"{name} ({address})" if name else f"address {address}"
+    head = f"Status from ID {servo_id}: {_error_text(error)}" if error else f"Status from ID {servo_id}"
+    return fields, problem, f"{head}: {label} = {shown}"
 
 
 def _frame_entry(frame: Frame, request: Optional[InstructionPacket], namer: Optional[ItemNamer], time: Optional[float], units: bool = False) -> Entry:
     packet = frame.packet
     is_status = packet.__class__ is StatusPacket
-    fields, problem = _status_fields(packet, request) if is_status else decode_fields(packet)
-    if namer is not None:
-        _decorate(packet, fields, request, namer, units)
+    reply = _read_reply(packet, request, namer, units) if is_status and request is not None else None
+    if reply is not None:
+        fields, problem, summary = reply
+    else:
+        fields, problem = decode_fields(packet, request) if is_status else decode_fields(packet)
+        if namer is not None:
+            _decorate(packet, fields, request, namer, units)
+        summary = _summary(packet, fields, namer)
     entry: Entry = {
         "kind": "status" if is_status else "instruction",
         "offset": frame.offset,
@@ -217,7 +261,7 @@ def _frame_entry(frame: Frame, request: Optional[InstructionPacket], namer: Opti
         entry["error_text"] = _error_text(packet.error)
     entry["fields"] = fields
     entry["problem"] = problem
-    entry["summary"] = _summary(packet, fields, namer)
+    entry["summary"] = summary
     return entry
 
 

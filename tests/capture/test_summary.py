@@ -129,3 +129,73 @@ def test_units_and_signed_values_named():
     assert write["fields"]["unit"] == "deg" and write["fields"]["unit_value"] == pytest.approx(-90.112)
     assert write["summary"].startswith("Write Goal Position = -1024 (-90.112 deg) to ID 1")
     assert got[4]["summary"].startswith("Status from ID 1: Present Position (132) = 2048 (180.224 deg)")
+
+
+def _bench_stream(size: int) -> bytes:
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
+    from bench_decode import realistic_stream
+
+    return realistic_stream(size)
+
+
+def _odd_replies() -> bytes:
+    """Replies the one-pass path must hand back or get right: wrong sizes, errors, IDs not asked, a request with a twin ID."""
+    from dxlcli.protocol import builders as b, encode
+
+    out = encode(b.ping(2)) + s.status(2, b"\xfc\x03\x34")  # ID 2 is an XM430-W350 from here on
+    out += encode(b.sync_read(132, 4, [1, 2])) + s.status(1, s.le(-5)) + s.status(2, b"\x01\x02") + s.status(7, s.le(9))
+    out += encode(b.read(2, 126, 2)) + s.status(2, b"\x10\x80", 0x80) + encode(b.read(2, 10, 1)) + s.status(2, b"", 0x04)
+    out += encode(b.read(2, 65, 1)) + s.status(2, b"\x01\x02\x03")  # more than asked
+    out += encode(b.bulk_read([(2, 132, 4), (1, 146, 1)])) + s.status(2, s.le(4000)) + s.status(1, b"\x28")
+    twin = encode(b.sync_read(132, 4, [1, 2]))
+    twin = bytes.fromhex("FF FF FD 00 FE 09 00 82 84 00 04 00 01 01")  # ID 1 listed twice: no layout
+    from dxlcli.protocol import crc16
+
+    twin += crc16(twin).to_bytes(2, "little")
+    return out + twin + s.status(1, s.le(3)) + s.status(1, s.le(4))
+
+
+@pytest.mark.parametrize("units", [False, True])
+def test_one_pass_read_replies_equal_the_general_path(monkeypatch, units):
+    from dxlcli.ops import frame_decode
+
+    data = _odd_replies() + DATA + _bench_stream(150_000)
+
+    def decoded():
+        return [e for _, e in decode_records(chunks(data), stream_namer(None), units=units)]
+
+    fast = decoded()
+    monkeypatch.setattr(frame_decode, "_read_reply", lambda *args: None)
+    general = decoded()
+    assert fast == general
+    assert [list(e) for e in fast] == [list(e) for e in general]  # the same key order: the JSON is the same text
+    named = [e for e in fast if e["kind"] == "status" and "item" in (e["fields"] or {})]
+    assert len(named) > 1000 and any(e["problem"] for e in fast if e["kind"] == "status")
+
+
+FILTERS = [
+    {"ids": [3]}, {"ids": [2, 254]}, {"ids": [9]}, {"errors_only": True}, {"ids": [1], "errors_only": True},
+    {"ids": [3], "instructions": ["sync-write"]}, {"item": "Present Position"}, {"errors_only": True, "item": "Present Position"},
+]
+
+
+@pytest.mark.parametrize("options", FILTERS, ids=lambda o: ",".join(f"{k}={v}" for k, v in o.items()))
+def test_records_skipped_before_decoding_are_exactly_those_the_filter_drops(monkeypatch, options):
+    from dxlcli.ops.capture_summary import DecodeRun
+
+    data = _odd_replies() + DATA + _bench_stream(60_000)
+
+    def run():
+        namer = stream_namer(None)
+        decode = DecodeRun(namer, EntryFilter(namer=namer, **options), summary=True)
+        shown = list(decode.entries(iter_records(chunks(data))))
+        return shown, decode.summary(), decode.clean
+
+    early = run()
+    monkeypatch.setattr(EntryFilter, "skips", lambda self, record: False)
+    assert early == run()
+    shown = early[0]
+    assert (not shown) if options.get("ids") == [9] else (0 < len(shown) < 5000)
