@@ -38,6 +38,7 @@ from dxlcli.ops.frame_build import Entry, ItemNamer
 # enum members bound once: _summary asks for them per packet
 _WRITE, _REG_WRITE, _READ = int(Instruction.WRITE), int(Instruction.REG_WRITE), int(Instruction.READ)
 _FACTORY_RESET, _CLEAR, _SYNC_READ = int(Instruction.FACTORY_RESET), int(Instruction.CLEAR), int(Instruction.SYNC_READ)
+_SYNC_WRITE = int(Instruction.SYNC_WRITE)
 
 # ---------------------------------------------------------------- decode
 # A namer (ops.naming.StreamNamer) answers, per ID: the item name of a span
@@ -233,10 +234,48 @@ def _read_reply(packet: StatusPacket, request: InstructionPacket, namer: Any, un
     return fields, problem, f"{head}: {label} = {shown}"
 
 
+def _sync_write(packet: InstructionPacket, namer: Any, units: bool) -> Optional[Tuple[Dict[str, Any], Optional[str], str]]:
+    """``(fields, problem, summary)`` of a good Sync Write (a control loop's other half) in one pass; None otherwise.
+
+    The same as decode_fields + _decorate + _summary give (tests/capture compare them).
+    """
+    describe = getattr(namer, "describe", None)
+    if describe is None and namer is not None:
+        return None  # a plain name function: the general path
+    fields, problem = decode_fields(packet)
+    writes = fields.get("writes")
+    if problem is not None or not writes:
+        return None
+    address, length = fields["address"], fields["length"]
+    parts = []
+    if describe is None:
+        label = f"address {address}"
+        for write in writes:
+            parts.append(f"ID {write['id']}: {label} = {write['value']}")
+    else:
+        fields.update(describe(writes[0]["id"], address, length, None, units))
+        for write in writes:
+            described = describe(write["id"], address, length, write["value"], units)
+            shown: Any = write["value"]
+            if described:
+                write.update(described)
+                label = f"{described['item']} ({address})"
+                shown = described.get("item_value", shown)
+                if described.get("unit_value") is not None:
+                    shown = f"{shown} ({described['unit_value']:g} {described['unit']})"
+            else:
+                label = f"address {address}"
+            parts.append(f"ID {write['id']}: {label} = {shown}")
+    return fields, None, f"{packet.title} " + "; ".join(parts)
+
+
 def _frame_entry(frame: Frame, request: Optional[InstructionPacket], namer: Optional[ItemNamer], time: Optional[float], units: bool = False) -> Entry:
     packet = frame.packet
     is_status = packet.__class__ is StatusPacket
-    reply = _read_reply(packet, request, namer, units) if is_status and request is not None else None
+    if is_status:
+        reply = _read_reply(packet, request, namer, units) if request is not None else None
+    else:
+        reply = _sync_write(packet, namer, units) if packet.instruction == _SYNC_WRITE else None
     if reply is not None:
         fields, problem, summary = reply
     else:

@@ -8,7 +8,7 @@ Imports only the stdlib.
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.protocol.fast import split_fast_reply
 from dxlcli.protocol.instructions import (
@@ -111,7 +111,9 @@ def _decode_instruction(packet: InstructionPacket) -> Tuple[Fields, Optional[str
     return decode(packet.params)
 
 
-def _duplicates(ids: List[int]) -> Optional[str]:
+def _duplicates(ids: Sequence[int]) -> Optional[str]:
+    if len(set(ids)) == len(ids):
+        return None
     seen = set()
     for servo_id in ids:
         if servo_id in seen:
@@ -128,8 +130,13 @@ def _decode_sync_write(params: bytes) -> Tuple[Fields, Optional[str]]:
     step = 1 + length
     if length == 0 or not rest or len(rest) % step:
         return fields, f"{len(rest)} bytes of device data is not a whole number of {step}-byte blocks"
-    fields["writes"] = [{"id": rest[i], **_data_fields(rest[i + 1 : i + step])} for i in range(0, len(rest), step)]
-    return fields, _duplicates([w["id"] for w in fields["writes"]])
+    sized = length <= 8  # le_value's range (length is at least 1 here)
+    writes = []
+    for i in range(0, len(rest), step):  # a loop, not _data_fields per block: control loops send one every cycle
+        data = rest[i + 1 : i + step]
+        writes.append({"id": rest[i], "data": data.hex(" ").upper(), "value": int.from_bytes(data, "little") if sized else None})
+    fields["writes"] = writes
+    return fields, _duplicates(rest[::step])
 
 
 def _decode_bulk_write(params: bytes) -> Tuple[Fields, Optional[str]]:

@@ -10,7 +10,7 @@ from dxlcli.errors import InputError
 from dxlcli.ops.capture_summary import CaptureSummary, EntryFilter, instruction_names, is_error
 from dxlcli.ops.frames import decode_records, record_entry
 from dxlcli.ops.naming import stream_namer
-from dxlcli.protocol import StatusPacket, decode_fields
+from dxlcli.protocol import InstructionPacket, StatusPacket, decode_fields
 from tests.capture import streams as s
 
 pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
@@ -155,11 +155,14 @@ def _odd_replies() -> bytes:
     from dxlcli.protocol import crc16
 
     twin += crc16(twin).to_bytes(2, "little")
-    return out + twin + s.status(1, s.le(3)) + s.status(1, s.le(4))
+    out += twin + s.status(1, s.le(3)) + s.status(1, s.le(4))
+    out += encode(b.sync_write(116, 4, {2: s.le(-100), 5: s.le(7)}))  # ID 2 named, ID 5 not
+    out += encode(b.sync_write(64, 1, {2: b"\x01"})) + encode(b.sync_write(0, 10, {2: bytes(10)}))  # one byte; too long for a value
+    return out + encode(InstructionPacket(0xFE, 0x83, bytes.fromhex("74 00 04 00 02 01 02 03 04 02 01 02 03 04")))  # ID 2 twice
 
 
 @pytest.mark.parametrize("units", [False, True])
-def test_one_pass_read_replies_equal_the_general_path(monkeypatch, units):
+def test_one_pass_read_replies_and_sync_writes_equal_the_general_path(monkeypatch, units):
     from dxlcli.ops import frame_decode
 
     data = _odd_replies() + DATA + _bench_stream(150_000)
@@ -169,11 +172,14 @@ def test_one_pass_read_replies_equal_the_general_path(monkeypatch, units):
 
     fast = decoded()
     monkeypatch.setattr(frame_decode, "_read_reply", lambda *args: None)
+    monkeypatch.setattr(frame_decode, "_sync_write", lambda *args: None)
     general = decoded()
     assert fast == general
     assert [list(e) for e in fast] == [list(e) for e in general]  # the same key order: the JSON is the same text
     named = [e for e in fast if e["kind"] == "status" and "item" in (e["fields"] or {})]
     assert len(named) > 1000 and any(e["problem"] for e in fast if e["kind"] == "status")
+    writes = [e for e in fast if e.get("instruction") == "sync_write"]
+    assert any("item" in w for e in writes for w in e["fields"]["writes"]) and any(e["problem"] for e in writes)
 
 
 FILTERS = [
