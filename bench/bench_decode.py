@@ -9,14 +9,17 @@ damage, truncation, collisions and baud-rate garbage), then times:
 
 - parse only:   StreamParser events (what every mode pays)
 - summary:      parse + pairing + the --summary counters, as `--summary` runs (no entry dicts)
-- entries:      parse + pairing + a JSON-ready dict per packet
-- full JSON:    entries + json.dumps of each (what --format jsonl writes)
+- entries:      parse + pairing + a JSON-ready dict per packet, items named as
+                `frame decode` names them (models learnt from the stream's ping replies)
+- full JSON:    entries written as --format jsonl writes them (ops.entry_json)
 - json list:    entries written by --json's EntryWriter (a list, one object a line)
+- text:         entries written as the default text blocks (EntryWriter "text")
+- errors only:  --errors-only --format jsonl: a filter that drops most packets
 
 and prints MB/s (CPU time, best of --repeat) and the ratios against 1.05 MB/s,
 what the fastest DYNAMIXEL rate (10.5 Mbps, 10 bits a byte) carries, and
-against the 10 MB/s the capture issue asks for; each stage with the parser's
-C speed-up (when built) and in pure Python. ``--cli`` also times the `dxl`
+against the 10 MB/s the capture issue asks for; each stage with the C
+speed-ups (parser and JSON writer, when built) and in pure Python. ``--cli`` also times the `dxl`
 command itself on a file. Then it
 writes captures of 2 MB and --memory-mb MB (a fifth of it for the slower JSON
 mode) to a temporary folder and decodes each in a child process, printing the
@@ -27,7 +30,6 @@ Imports dxlcli only; no third-party packages.
 from __future__ import annotations
 
 import argparse
-import json
 import os
 import random
 import struct
@@ -140,22 +142,26 @@ def summary(data: bytes) -> int:
     return run.summary()["packets"]
 
 
-def entries(data: bytes) -> int:
+def _entries(data: bytes):
     from dxlcli.ops.frames import decode_chunks
+    from dxlcli.ops.naming import stream_namer
 
+    return decode_chunks(((c, None) for c in chunks(data)), stream_namer())  # as `frame decode` names items
+
+
+def entries(data: bytes) -> int:
     count = 0
-    for _ in decode_chunks(((c, None) for c in chunks(data))):
+    for _ in _entries(data):
         count += 1
     return count
 
 
 def full_json(data: bytes) -> int:
-    from dxlcli.ops.frames import decode_chunks
+    from dxlcli.ops.entry_json import entry_json
 
-    dumps = json.JSONEncoder(separators=(",", ":")).encode
     size = 0
-    for entry in decode_chunks(((c, None) for c in chunks(data))):
-        size += len(dumps(entry))
+    for entry in _entries(data):
+        size += len(entry_json(entry) + "\n")
     return size
 
 
@@ -172,17 +178,37 @@ class _Sink:
         pass
 
 
-def json_list(data: bytes) -> int:
-    """What --json writes: the real EntryWriter (one compact object a line in a list) into a counting sink."""
+def _written(mode: str, entries) -> int:
+    """What the real EntryWriter writes in ``mode``, into a counting sink."""
     from dxlcli.cli.render import EntryWriter
-    from dxlcli.ops.frames import decode_chunks
 
-    writer = EntryWriter("json")
+    writer = EntryWriter(mode)
     writer.out = sink = _Sink()
-    for entry in decode_chunks(((c, None) for c in chunks(data))):
+    for entry in entries:
         writer.write(entry)
     writer.close()
     return sink.size
+
+
+def json_list(data: bytes) -> int:
+    """What --json writes: one compact object a line in a list."""
+    return _written("json", _entries(data))
+
+
+def text(data: bytes) -> int:
+    """What `frame decode` prints by default: a block of lines per packet."""
+    return _written("text", _entries(data))
+
+
+def errors_only(data: bytes) -> int:
+    """--errors-only --format jsonl: records a filter drops cost less than the entries it keeps."""
+    from dxlcli.capture import iter_records
+    from dxlcli.ops.capture_summary import DecodeRun, EntryFilter
+    from dxlcli.ops.naming import stream_namer
+
+    namer = stream_namer()
+    run = DecodeRun(namer, EntryFilter(errors_only=True, namer=namer))
+    return _written("jsonl", run.entries(iter_records(((c, None) for c in chunks(data)))))
 
 
 STAGES: List[tuple] = [
@@ -191,6 +217,8 @@ STAGES: List[tuple] = [
     ("entries", entries),
     ("full JSON", full_json),
     ("json list", json_list),
+    ("text", text),
+    ("errors only", errors_only),
 ]
 
 
@@ -221,8 +249,8 @@ import json, resource, sys
 sys.path.insert(0, sys.argv[1])
 from dxlcli.capture import iter_records, open_capture
 from dxlcli.ops.capture_summary import CaptureSummary
+from dxlcli.ops.entry_json import entry_json as dumps
 from dxlcli.ops.frames import decode_chunks, relaxed_gc
-dumps = json.JSONEncoder(separators=(",", ":")).encode
 with open(sys.argv[2], "rb") as handle, relaxed_gc():
     capture = open_capture(handle, "auto", sys.argv[2])
     n = 0
@@ -276,7 +304,9 @@ def cli(data: bytes) -> None:
         path = os.path.join(folder, "capture.bin")
         with open(path, "wb") as handle:
             handle.write(data)
-        for label, extra in (("--summary", ["--summary"]), ("--format jsonl", ["--format", "jsonl"])):
+        modes = (("--summary", ["--summary"]), ("--format jsonl", ["--format", "jsonl"]), ("text", []),
+                 ("--errors-only", ["--errors-only", "--format", "jsonl"]))
+        for label, extra in modes:
             command = [sys.executable, "-m", "dxlcli", "frame", "decode", "--file", path, *extra]
             started = time.perf_counter()
             done = subprocess.run(command, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, timeout=600)
@@ -295,7 +325,7 @@ def main() -> None:
     parser.add_argument("--skip-memory", action="store_true")
     parser.add_argument("--pure-only", action="store_true", help="time only the pure-Python parser path")
     parser.add_argument("--cli", action="store_true", help="also time `dxl frame decode` itself on a file (wall, with start-up)")
-    parser.add_argument("--stages", default="", help="comma separated subset: parse,summary,entries,full,json (none: memory only)")
+    parser.add_argument("--stages", default="", help="comma separated subset: parse,summary,entries,full,json,text,errors (none: memory only)")
     args = parser.parse_args()
 
     started = time.perf_counter()
@@ -307,19 +337,18 @@ def main() -> None:
 
     print(f"Python {sys.version.split()[0]}, one core, {loop_ns():.1f} ns per empty loop iteration, load {os.getloadavg()[0]:.1f}; "
           f"CPU time; ratios = MB/s over the {BUS_MB_S:.2f} MB/s of a 10.5 Mbps bus, and over the {TARGET_MB_S:.0f} MB/s target")
-    print(f"parser: {accel.status()}")
-    built = accel.take_frames
-    paths = [("C", built), ("Python", None)] if built is not None and not args.pure_only else [("Python", None)]
+    print(f"speed-ups: {accel.status()}")
+    built = (accel.take_frames, accel.compact_json)
+    paths = [("C", built), ("Python", (None, None))] if built[0] is not None and not args.pure_only else [("Python", (None, None))]
     for name, function in STAGES:
         if wanted and name.split()[0].lower() not in wanted:
             continue
-        for path, take_frames in paths:
-            accel.take_frames = take_frames
+        for path, (accel.take_frames, accel.compact_json) in paths:
             seconds = timed(function, data, args.repeat)
             rate = len(data) / seconds / 1e6
             label = f"{name} ({path})"
             print(f"  {label:<20} {seconds:6.2f} s  {rate:6.2f} MB/s  x{rate / BUS_MB_S:5.1f} bus  x{rate / TARGET_MB_S:5.2f} target")
-        accel.take_frames = built
+        accel.take_frames, accel.compact_json = built
     if args.cli:
         cli(data)
     if not args.skip_memory:
