@@ -101,8 +101,9 @@ class EntryFilter:
     """Selects entries; ``active`` is False when no option was given (everything passes).
 
     ``skips(record)`` decides some records before their entry is built, which
-    is most of the cost of decoding: with only ``--id`` and ``--errors-only``,
-    a packet of another ID, or a good exchange, is dropped at once.
+    is most of the cost of decoding: without ``--item``, a packet of another
+    ID or instruction, or a good exchange with ``--errors-only``, is dropped
+    at once.
     """
 
     def __init__(
@@ -119,8 +120,8 @@ class EntryFilter:
         self.errors_only = errors_only
         self.namer = namer
         self.active = bool(self.ids or self.instructions or item or errors_only)
-        # --instruction and --item follow the request a status answers: they see every entry
-        self._early = self.active and not self.instructions and item is None
+        # --item needs each entry's spans, named: it sees every entry
+        self._early = self.active and item is None
         self.item_checked = False  # whether any entry's ID had a model that knows the item
         self._request: Optional[int] = None  # index of the last instruction, when it matched
         if item is not None and namer is not None:
@@ -131,7 +132,9 @@ class EntryFilter:
 
         False leaves the decision to ``__call__`` on the entry. Skipped runs,
         bad CRCs and ping replies (the namer learns models from them, shown or
-        not) are never decided here.
+        not) are never decided here. An instruction dropped here moves the
+        request that replies are matched with (``--instruction``) as
+        ``__call__`` would have.
         """
         event = record.event
         if not self._early or event.__class__ is not Frame:
@@ -140,16 +143,26 @@ class EntryFilter:
         is_status = packet.__class__ is StatusPacket
         if is_status and record.request is not None and record.request.instruction == Instruction.PING:
             return False
+        instructions = self.instructions
+        key = None if is_status else instruction_key(packet.instruction)
+        drop = False
         ids = self.ids
         if ids and packet.servo_id not in ids and packet.servo_id != BROADCAST_ID and (
             is_status or packet.instruction not in _LISTING_IDS
         ):
-            return True
-        if self.errors_only:
+            drop = True
+        elif instructions:
+            if is_status:
+                drop = "status" not in instructions and (record.reply_to is None or record.reply_to != self._request)
+            else:
+                drop = key not in instructions
+        if not drop and self.errors_only:
             if record.missing or record.unsolicited or record.retry_of is not None or (is_status and packet.error):
                 return False
-            return record_problem(record) is None
-        return False
+            drop = record_problem(record) is None
+        if drop and not is_status:
+            self._request = record.index if instructions and key in instructions else None
+        return drop
 
     def _touches_item(self, entry: Entry) -> bool:
         for servo_id, address, length in _spans(entry):

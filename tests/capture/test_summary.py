@@ -185,6 +185,8 @@ def test_one_pass_read_replies_and_sync_writes_equal_the_general_path(monkeypatc
 FILTERS = [
     {"ids": [3]}, {"ids": [2, 254]}, {"ids": [9]}, {"errors_only": True}, {"ids": [1], "errors_only": True},
     {"ids": [3], "instructions": ["sync-write"]}, {"item": "Present Position"}, {"errors_only": True, "item": "Present Position"},
+    {"instructions": ["read"]}, {"instructions": ["status"]}, {"instructions": ["write", "sync-read"], "errors_only": True},
+    {"instructions": ["read"], "ids": [2]}, {"instructions": ["ping"]}, {"instructions": ["bulk-read", "status"], "ids": [1]},
 ]
 
 
