@@ -264,16 +264,19 @@ def _replace_link(link: Path, device: str) -> None:
 
 
 def run(server: PtyServer, announce: Callable[[str], None]) -> None:
-    """Open ``server``, hand its device path to ``announce``, serve until Ctrl-C or SIGTERM.
+    """Open ``server``, hand its device path to ``announce``, serve until Ctrl-C, SIGINT or SIGTERM.
 
-    SIGTERM is turned into KeyboardInterrupt so both leave through one path: the
-    link is removed and the pty closed before returning.
+    Both signals are turned into KeyboardInterrupt so they leave through one
+    path: the link is removed and the pty closed before returning. SIGINT is
+    handled even when the parent left it ignored (a job started with ``&``
+    from a script inherits it so), or ``kill -INT`` would do nothing.
     """
 
-    def on_term(signum: int, frame: object) -> None:
+    def on_stop(signum: int, frame: object) -> None:
         raise KeyboardInterrupt
 
-    previous = signal.signal(signal.SIGTERM, on_term) if sys.platform != "win32" else None
+    stops = (signal.SIGTERM, signal.SIGINT) if sys.platform != "win32" else ()
+    previous = {signum: signal.signal(signum, on_stop) for signum in stops}
     try:
         try:
             with server:
@@ -282,5 +285,5 @@ def run(server: PtyServer, announce: Callable[[str], None]) -> None:
         except KeyboardInterrupt:  # at any moment, even while announcing or closing: a clean stop
             server.close()
     finally:
-        if previous is not None:
-            signal.signal(signal.SIGTERM, previous)
+        for signum, handler in previous.items():
+            signal.signal(signum, handler)

@@ -153,12 +153,17 @@ def test_servo_at_1mbps_answers_only_after_the_sdk_switches(port):
 
 
 # ---------------------------------------------------------------- the server's own behaviour
-def _start(folder: Path, *args):
+def _start(folder: Path, *args, sigint_ignored: bool = False):
+    import signal
+
     link = folder / "ttyLIFE"
     env = child_env()
+    # a job started with '&' from a script inherits SIGINT ignored; the test runner may be one
+    disposition = signal.SIG_IGN if sigint_ignored else signal.SIG_DFL
     process = subprocess.Popen(
         [sys.executable, "-m", "dxlcli", "sim", "serve", "--link", str(link), *args],
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env, cwd=str(folder),
+        preexec_fn=lambda: signal.signal(signal.SIGINT, disposition),
     )
     deadline = time.monotonic() + LINK_WAIT_S
     while not link.exists() and process.poll() is None and time.monotonic() < deadline:
@@ -166,11 +171,11 @@ def _start(folder: Path, *args):
     return process, link
 
 
-@pytest.mark.parametrize("signum", ["SIGTERM", "SIGINT"])
-def test_serve_stops_cleanly_and_removes_its_link(tmp_path, signum):
+@pytest.mark.parametrize("signum, sigint_ignored", [("SIGTERM", False), ("SIGINT", False), ("SIGINT", True)])
+def test_serve_stops_cleanly_and_removes_its_link(tmp_path, signum, sigint_ignored):
     import signal
 
-    process, link = _start(tmp_path)
+    process, link = _start(tmp_path, sigint_ignored=sigint_ignored)
     try:
         assert link.is_symlink(), process.stderr.read().decode() if process.poll() is not None else "no link"
         process.send_signal(getattr(signal, signum))
