@@ -2,9 +2,9 @@
  * module (dxlcli.ops.entry_json uses it when it was built).
  *
  * compact_json(value, fallback, quote) returns the text that
- * json.dumps(value, separators=(",", ":")) returns, about ten times faster
- * on an entry: json's encoder is general (any mapping, sort_keys, indent,
- * default=) and pays for that on every call. This writes only None, bool,
+ * json.dumps(value, separators=(",", ":")) returns, four to five times
+ * faster on an entry (about 1.5 us instead of 6.5): json's encoder is general
+ * (any mapping, sort_keys, indent, default=) and pays for that on every call. This writes only None, bool,
  * exact int, float, str, list and dict with str keys, which is all an entry
  * holds; anything else (a tuple, an IntEnum, a dict subclass, a dict with a
  * non-str key, nesting deeper than MAX_DEPTH) is handed to ``fallback``,

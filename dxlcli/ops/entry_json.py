@@ -1,8 +1,8 @@
 """An entry as compact JSON: the text of ``json.dumps(entry, separators=(",", ":"))``, faster when built.
 
-json's encoder takes about 6 us an entry, more than the rest of a packet's
-decoding after pairing: it is general (any mapping, ``default=``, indenting)
-and pays for that on every call. The optional C speed-up (``compact_json`` in
+json's encoder takes about 6 us an entry, longer than building a reply's
+entry: it is general (any mapping, ``default=``, indenting) and pays for
+that on every call. The optional C speed-up (``compact_json`` in
 ``_dxlcli_speedups``, from ``ops/_entry_json.c``) writes the few types an
 entry holds and hands anything else to json itself, so the text is json's
 whichever way it was written (tests/ops/test_entry_json.py compares them).

@@ -197,8 +197,9 @@ def _read_reply(packet: StatusPacket, request: InstructionPacket, namer: Any, un
     """``(fields, problem, summary)`` of the common case, the reply to a read, in one pass; None for any other.
 
     The same dict and sentence as decode_fields + _decorate + _summary give
-    (tests/ops compare them): a Sync Read's six replies would each decode the
-    request twice, and name and phrase their value in a dozen calls.
+    (tests/capture/test_summary.py compares them): a Sync Read's six replies
+    would each decode the request twice, and name and phrase their value in a
+    dozen calls.
     """
     span = _reply_span(packet, request)
     if span is None:
@@ -237,7 +238,7 @@ def _read_reply(packet: StatusPacket, request: InstructionPacket, namer: Any, un
 def _sync_write(packet: InstructionPacket, namer: Any, units: bool) -> Optional[Tuple[Dict[str, Any], Optional[str], str]]:
     """``(fields, problem, summary)`` of a good Sync Write (a control loop's other half) in one pass; None otherwise.
 
-    The same as decode_fields + _decorate + _summary give (tests/capture compare them).
+    The same as decode_fields + _decorate + _summary give (tests/capture/test_summary.py compares them).
     """
     describe = getattr(namer, "describe", None)
     if describe is None and namer is not None:

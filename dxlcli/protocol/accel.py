@@ -4,17 +4,16 @@
 ``ops/_entry_json.c``) where a C compiler is present; without one, or with
 ``DXLCLI_PURE_PYTHON=1`` set, the parser runs in pure Python and gives the
 same events, and entries are written by json. ``take_frames`` and
-``compact_json`` are None then. The module is top-level, not inside the package, so that a source
-checkout on ``sys.path`` (tests, ``python -m dxlcli``) still finds the
-installed build. Imports only the stdlib.
+``compact_json`` are None then. The module is top-level, not inside the
+package, so that a source checkout on ``sys.path`` (tests, ``python -m
+dxlcli``) still finds the installed build. Imports only the stdlib.
 """
 
 from __future__ import annotations
 
 import os
-from typing import Callable, Optional
-
 from types import ModuleType
+from typing import Callable, Optional
 
 API_VERSION = 2  # must match _speedups.c: an older build is ignored, not trusted
 PURE_ENV = "DXLCLI_PURE_PYTHON"
