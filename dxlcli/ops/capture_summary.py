@@ -21,7 +21,7 @@ from typing import Any, Dict, Iterable, List, Optional, Sequence
 
 from dxlcli.capture import Record
 from dxlcli.errors import InputError
-from dxlcli.ops.frame_decode import entry_is_clean, record_entry, record_problem
+from dxlcli.ops.frame_decode import entry_is_clean, record_entry, record_problem, record_view
 from dxlcli.protocol import BROADCAST_ID, INSTRUCTIONS, Frame, Instruction, StatusPacket, instruction_key
 from dxlcli.protocol.parser import BAD_CRC
 
@@ -100,10 +100,10 @@ _LISTING_IDS = {int(code) for code in (Instruction.SYNC_READ, Instruction.FAST_S
 class EntryFilter:
     """Selects entries; ``active`` is False when no option was given (everything passes).
 
-    ``skips(record)`` decides some records before their entry is built, which
+    ``decide(record)`` settles most records before their entry is built, which
     is most of the cost of decoding: without ``--item``, a packet of another
     ID or instruction, or a good exchange with ``--errors-only``, is dropped
-    at once.
+    at once; with it, the filter runs on what it needs of the record.
     """
 
     def __init__(
@@ -126,6 +126,21 @@ class EntryFilter:
         self._request: Optional[int] = None  # index of the last instruction, when it matched
         if item is not None and namer is not None:
             namer.check_item(item)
+
+    def decide(self, record: Record) -> Optional[bool]:
+        """Whether the entry of ``record`` is kept, decided before it is built; None when it must be built first.
+
+        Without ``--item``, only drops are decided (``skips``). With it, the
+        filter runs on ``record_view``, what it reads of an entry without the
+        naming and phrasing; a record decided here has moved the filter's
+        state, so its entry must not be passed to ``__call__`` as well.
+        """
+        if self._early:
+            return False if self.skips(record) else None
+        if not self.active:
+            return None
+        view = record_view(record)
+        return None if view is None else self(view)
 
     def skips(self, record: Record) -> bool:
         """True only when ``self`` would drop the entry of ``record``: decided without building it.
@@ -418,10 +433,11 @@ class DecodeRun:
                 self.clean = False
             return None
         selected = self.selected
-        if selected.active and selected.skips(record):
+        verdict = selected.decide(record) if selected.active else True
+        if verdict is False:
             return None
         entry = record_entry(record, self.namer, self.units)
-        if selected.active and not selected(entry):
+        if verdict is None and not selected(entry):
             return None
         if self.clean and not entry_is_clean(entry):
             self.clean = False

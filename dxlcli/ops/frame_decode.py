@@ -193,6 +193,35 @@ def record_problem(record: Record) -> Optional[str]:
     return decode_fields(packet)[1]
 
 
+def record_view(record: Record) -> Optional[Entry]:
+    """What filters read of a record's entry (kind, IDs, spans, trouble, pairing), without names, hex or summary.
+
+    None for a skipped run, a bad CRC and a ping reply: their entries are
+    built (a ping reply teaches the namer its model). Equal, in every key a
+    filter reads, to the entry ``record_entry`` builds.
+    """
+    event = record.event
+    if event.__class__ is not Frame:
+        return None
+    packet, request = event.packet, record.request
+    if packet.__class__ is StatusPacket:
+        if request is not None and request.instruction == Instruction.PING:
+            return None
+        span = _reply_span(packet, request) if request is not None else None
+        if span is not None:
+            size = len(packet.params)
+            fields, problem = {"address": span[0], "length": size}, _size_problem(packet.error, size, span)
+        else:
+            fields, problem = decode_fields(packet, request)
+        return {"kind": "status", "id": packet.servo_id, "instruction": "status", "crc_ok": True, "error": packet.error,
+                "fields": fields, "problem": problem, "reply_to": record.reply_to, "unsolicited": record.unsolicited,
+                "index": record.index}
+    fields, problem = decode_fields(packet)
+    return {"kind": "instruction", "id": packet.servo_id, "instruction": instruction_key(packet.instruction), "crc_ok": True,
+            "fields": fields, "problem": problem, "reply_to": None, "missing_replies": record.missing or [],
+            "retry_of": record.retry_of, "index": record.index}
+
+
 def _read_reply(packet: StatusPacket, request: InstructionPacket, namer: Any, units: bool) -> Optional[Tuple[Dict[str, Any], Optional[str], str]]:
     """``(fields, problem, summary)`` of the common case, the reply to a read, in one pass; None for any other.
 

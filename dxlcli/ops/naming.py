@@ -36,6 +36,7 @@ class StreamNamer:
         self.by_id: Dict[int, ControlTable] = dict(by_id or {})
         # (table, address, length) -> (span name, the one item spanning it exactly): asked per packet
         self._spans: Dict[Any, Any] = {}
+        self._found: Dict[Any, Optional[Item]] = {}  # (table, item name) -> the item, or None
 
     def _span(self, table: ControlTable, address: int, length: int) -> Any:
         key = (id(table), address, length)
@@ -94,7 +95,12 @@ class StreamNamer:
     def find_item(self, servo_id: int, name: str) -> Optional[Item]:
         """The item called ``name`` on the model of ``servo_id``, if the model is known and has it."""
         table = self.table_for(servo_id)
-        return table.find(name) if table else None
+        if table is None:
+            return None
+        key = (id(table), name)  # --item asks per packet; the name is normalised once per model
+        if key not in self._found:
+            self._found[key] = table.find(name)
+        return self._found[key]
 
     def check_item(self, name: str) -> None:
         """Refuse an item name that no known model (--model, --bus) has.

@@ -149,6 +149,7 @@ def _odd_replies() -> bytes:
     out += encode(b.sync_read(132, 4, [1, 2])) + s.status(1, s.le(-5)) + s.status(2, b"\x01\x02") + s.status(7, s.le(9))
     out += encode(b.read(2, 126, 2)) + s.status(2, b"\x10\x80", 0x80) + encode(b.read(2, 10, 1)) + s.status(2, b"", 0x04)
     out += encode(b.read(2, 65, 1)) + s.status(2, b"\x01\x02\x03")  # more than asked
+    out += encode(b.read(2, 126, 2)) + s.status(2, s.le(5))  # Present Current asked; 4 bytes reach Present Velocity
     out += encode(b.bulk_read([(2, 132, 4), (1, 146, 1)])) + s.status(2, s.le(4000)) + s.status(1, b"\x28")
     twin = encode(b.sync_read(132, 4, [1, 2]))
     twin = bytes.fromhex("FF FF FD 00 FE 09 00 82 84 00 04 00 01 01")  # ID 1 listed twice: no layout
@@ -187,6 +188,9 @@ FILTERS = [
     {"ids": [3], "instructions": ["sync-write"]}, {"item": "Present Position"}, {"errors_only": True, "item": "Present Position"},
     {"instructions": ["read"]}, {"instructions": ["status"]}, {"instructions": ["write", "sync-read"], "errors_only": True},
     {"instructions": ["read"], "ids": [2]}, {"instructions": ["ping"]}, {"instructions": ["bulk-read", "status"], "ids": [1]},
+    {"item": "Goal Position"}, {"item": "Goal Position", "instructions": ["sync-write", "write"]},
+    {"item": "Present Position", "ids": [2]}, {"item": "Present Temperature", "errors_only": True}, {"item": "ID"},
+    {"item": "Present Velocity"},
 ]
 
 
@@ -200,10 +204,10 @@ def test_records_skipped_before_decoding_are_exactly_those_the_filter_drops(monk
         namer = stream_namer(None)
         decode = DecodeRun(namer, EntryFilter(namer=namer, **options), summary=True)
         shown = list(decode.entries(iter_records(chunks(data))))
-        return shown, decode.summary(), decode.clean
+        return shown, decode.summary(), decode.clean, decode.item_unknown()
 
     early = run()
-    monkeypatch.setattr(EntryFilter, "skips", lambda self, record: False)
+    monkeypatch.setattr(EntryFilter, "decide", lambda self, record: None)
     assert early == run()
     shown = early[0]
     assert (not shown) if options.get("ids") == [9] else (0 < len(shown) < 5000)
