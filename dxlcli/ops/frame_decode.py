@@ -222,6 +222,16 @@ def record_view(record: Record) -> Optional[Entry]:
             "retry_of": record.retry_of, "index": record.index}
 
 
+def _label_and_shown(described: Dict[str, Any], address: int, value: Any) -> Tuple[str, Any]:
+    """How a summary names a span and shows its value, from what the namer's ``describe`` said of it."""
+    if not described:
+        return f"address {address}", value
+    shown = described.get("item_value", value)
+    if described.get("unit_value") is not None:
+        shown = f"{shown} ({described['unit_value']:g} {described['unit']})"
+    return f"{described['item']} ({address})", shown
+
+
 def _read_reply(packet: StatusPacket, request: InstructionPacket, namer: Any, units: bool) -> Optional[Tuple[Dict[str, Any], Optional[str], str]]:
     """``(fields, problem, summary)`` of the common case, the reply to a read, in one pass; None for any other.
 
@@ -249,14 +259,8 @@ def _read_reply(packet: StatusPacket, request: InstructionPacket, namer: Any, un
     describe = getattr(namer, "describe", None)
     if describe is not None:
         described = describe(servo_id, address, size, value, units)
-        if described:
-            fields.update(described)
-            label = f"{described['item']} ({address})"
-            shown = described.get("item_value", value)
-            if described.get("unit_value") is not None:
-                shown = f"{shown} ({described['unit_value']:g} {described['unit']})"
-        else:
-            label = f"address {address}"
+        fields.update(described)
+        label, shown = _label_and_shown(described, address, value)
     else:
         name = namer(servo_id, address, size) if namer else None
         label = f"{name} ({address})" if name else f"address {address}"
@@ -286,15 +290,8 @@ def _sync_write(packet: InstructionPacket, namer: Any, units: bool) -> Optional[
         fields.update(describe(writes[0]["id"], address, length, None, units))
         for write in writes:
             described = describe(write["id"], address, length, write["value"], units)
-            shown: Any = write["value"]
-            if described:
-                write.update(described)
-                label = f"{described['item']} ({address})"
-                shown = described.get("item_value", shown)
-                if described.get("unit_value") is not None:
-                    shown = f"{shown} ({described['unit_value']:g} {described['unit']})"
-            else:
-                label = f"address {address}"
+            write.update(described)
+            label, shown = _label_and_shown(described, address, write["value"])
             parts.append(f"ID {write['id']}: {label} = {shown}")
     return fields, None, f"{packet.title} " + "; ".join(parts)
 
