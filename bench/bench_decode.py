@@ -19,11 +19,11 @@ damage, truncation, collisions and baud-rate garbage), then times:
 and prints MB/s (CPU time, best of --repeat) and the ratios against 1.05 MB/s,
 what the fastest DYNAMIXEL rate (10.5 Mbps, 10 bits a byte) carries, and
 against the 10 MB/s the capture issue asks for; each stage with the C
-speed-ups (parser and JSON writer, when built) and in pure Python. ``--cli`` also times the `dxl`
-command itself on a file. Then it
-writes captures of 2 MB and --memory-mb MB (a fifth of it for the slower JSON
-mode) to a temporary folder and decodes each in a child process, printing the
-peak RSS: the same figure for both sizes means memory stays flat.
+speed-ups (parser and JSON writer, when built) and in pure Python. ``--cli``
+also times the `dxl` command itself on a file. Then it writes captures of
+2 MB and --memory-mb MB (a fifth of it for the slower JSON mode) to a
+temporary folder and decodes each in a child process, printing the peak
+RSS: the same figure for both sizes means memory stays flat.
 Imports dxlcli only; no third-party packages.
 """
 
@@ -245,7 +245,7 @@ def loop_ns() -> float:
 
 # ---------------------------------------------------------------- memory
 MEMORY_CHILD = """
-import json, resource, sys
+import resource, sys
 sys.path.insert(0, sys.argv[1])
 from dxlcli.capture import iter_records, open_capture
 from dxlcli.ops.capture_summary import CaptureSummary
