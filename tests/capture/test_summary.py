@@ -143,7 +143,7 @@ def _bench_stream(size: int) -> bytes:
 
 def _odd_replies() -> bytes:
     """Replies the one-pass path must hand back or get right: wrong sizes, errors, IDs not asked, a request with a twin ID."""
-    from dxlcli.protocol import builders as b, encode
+    from dxlcli.protocol import builders as b, crc16, encode
 
     out = encode(b.ping(2)) + s.status(2, b"\xfc\x03\x34")  # ID 2 is an XM430-W350 from here on
     out += encode(b.sync_read(132, 4, [1, 2])) + s.status(1, s.le(-5)) + s.status(2, b"\x01\x02") + s.status(7, s.le(9))
@@ -151,10 +151,7 @@ def _odd_replies() -> bytes:
     out += encode(b.read(2, 65, 1)) + s.status(2, b"\x01\x02\x03")  # more than asked
     out += encode(b.read(2, 126, 2)) + s.status(2, s.le(5))  # Present Current asked; 4 bytes reach Present Velocity
     out += encode(b.bulk_read([(2, 132, 4), (1, 146, 1)])) + s.status(2, s.le(4000)) + s.status(1, b"\x28")
-    twin = encode(b.sync_read(132, 4, [1, 2]))
     twin = bytes.fromhex("FF FF FD 00 FE 09 00 82 84 00 04 00 01 01")  # ID 1 listed twice: no layout
-    from dxlcli.protocol import crc16
-
     twin += crc16(twin).to_bytes(2, "little")
     out += twin + s.status(1, s.le(3)) + s.status(1, s.le(4))
     out += encode(b.sync_write(116, 4, {2: s.le(-100), 5: s.le(7)}))  # ID 2 named, ID 5 not
@@ -195,7 +192,7 @@ FILTERS = [
 
 
 @pytest.mark.parametrize("options", FILTERS, ids=lambda o: ",".join(f"{k}={v}" for k, v in o.items()))
-def test_records_skipped_before_decoding_are_exactly_those_the_filter_drops(monkeypatch, options):
+def test_records_decided_before_decoding_give_what_the_filter_gives_on_entries(monkeypatch, options):
     from dxlcli.ops.capture_summary import DecodeRun
 
     data = _odd_replies() + DATA + _bench_stream(60_000)
