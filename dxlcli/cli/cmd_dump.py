@@ -38,10 +38,7 @@ def dump(ids: Union[List[int], str], area: Optional[str], fmt: Optional[str]) ->
     session = settings.session()
     if ids == "all":
         bus = session.bus
-        found = taken_ids(session)  # refuses a collision: a dump of "all" must not miss two servos sharing an ID
-        ids = sorted(found)
-        for reply in found.values():
-            session.remember(reply)
+        ids = sorted(taken_ids(session))  # refuses a collision: a dump of "all" must not miss two servos sharing an ID
         if not ids:
             from dxlcli.errors import NoReplyError
 

@@ -36,10 +36,7 @@ def set_baud(target: str, rate: int) -> None:
     settings = app()
     session = settings.session()
     if target == "all":
-        found = taken_ids(session)
-        ids = sorted(found)
-        for reply in found.values():
-            session.remember(reply)
+        ids = sorted(taken_ids(session))
         if not ids:
             raise NoReplyError(f"no servo answered at {session.bus.baud} bps on {session.bus.url}; give --baud, or run 'dxl scan'")
     else:

@@ -52,7 +52,7 @@ def _answers_at(session: Session, servo_id: int, tries: int = CONFIRM_TRIES) -> 
 
 
 def taken_ids(session: Session, strict: bool = True) -> Dict[int, PingReply]:
-    """Every ID answering a broadcast ping at the current rate.
+    """Every ID answering a broadcast ping at the current rate; the session remembers each one's model.
 
     ``strict``: refuse to answer when the ping got bytes that form no packet, or
     an ID answered twice. Two servos sharing an ID collide, so a list taken
@@ -76,6 +76,8 @@ def taken_ids(session: Session, strict: bool = True) -> Dict[int, PingReply]:
             f"a broadcast ping at {format_baud(bus.baud)} on {bus.url} got {size} byte(s) that form no packet: two servos may "
             "share an ID, or the line is noisy, so the list of servos may be short; nothing was changed; run 'dxl doctor'"
         )
+    for reply in found.replies.values():
+        session.remember(reply)  # what they answered is their model: no second ping for it
     return dict(found.replies)
 
 
