@@ -109,4 +109,3 @@ def confirm(question: str) -> None:
         raise InputError("no confirmation (stdin closed): nothing was changed; add --yes to run without asking")
     if line.strip().lower() not in ("y", "yes"):
         raise DxlError("not confirmed: nothing was changed")
-
