@@ -14,6 +14,7 @@ import sys
 from dataclasses import dataclass
 from typing import Any, Dict, List, Optional
 
+from dxlcli.bus.tcp import quick_ack
 from dxlcli.errors import InputError, PortError
 
 FTDI_DEFAULT_LATENCY_MS = 16
@@ -51,7 +52,7 @@ def open_port(url: str, baud: int, *, exclusive: bool = True) -> Any:
     so a second dxl is refused ("busy"), never interleaved. (Not TIOCEXCL:
     it outlives our close while another opener, such as ``dxl sim serve``,
     keeps the tty open, and would then lock out the next dxl.)
-    ``rfc2217://`` gets ``Rfc2217Port`` (see ``rfc2217_class``); a ``socket://``
+    ``rfc2217://`` gets ``Rfc2217Port`` (dxlcli/bus/rfc2217.py); a ``socket://``
     port sends without Nagle's delay and acknowledges at once (``quick_ack``).
 
     Raises:
@@ -66,8 +67,10 @@ def open_port(url: str, baud: int, *, exclusive: bool = True) -> Any:
         kwargs["exclusive"] = True  # a second dxl on the same adapter is refused, never interleaved
     try:
         if url.lower().startswith("rfc2217://"):
+            from dxlcli.bus.rfc2217 import Rfc2217Port  # imported here: it imports serial
+
             kwargs["write_timeout"] = None  # pyserial's RFC 2217 client refuses any write timeout
-            port = rfc2217_class()(None, **kwargs)
+            port = Rfc2217Port(None, **kwargs)
             port.port = url
             port.open()
             return port
@@ -86,225 +89,6 @@ def open_port(url: str, baud: int, *, exclusive: bool = True) -> Any:
         raise port_error(url, baud, error) from error
     except NotImplementedError as error:  # a URL handler lacking a setting we ask for
         raise PortError(f"cannot open {url} at {baud} bps: {error}") from error
-
-
-_RFC2217_CLASS: Any = None
-RFC2217_POLL_S = 0.001  # how often to look for the server's acknowledgement (pyserial: 50 ms)
-
-
-class QuickAckSocket:
-    """A TCP socket that acknowledges what it receives at once (Linux ``TCP_QUICKACK``).
-
-    ser2net sends without TCP_NODELAY: a second small segment (the tail of a
-    PURGE acknowledgement it writes in two pieces, a reply that came off the
-    adapter in two reads) waits until the first is acknowledged, and a client
-    that has nothing to send acknowledges only when its delayed-ACK timer
-    fires, 40 ms on Linux: measured through ser2net on 127.0.0.1, 2 % of
-    purges took 41-48 ms instead of 1 ms. Quick-ack mode lapses on its own,
-    so it is set again after every receive. Everything else is the socket's
-    own. Made only where the OS has TCP_QUICKACK (``quick_ack``).
-    """
-
-    def __init__(self, sock: Any) -> None:
-        import socket
-
-        self._sock = sock
-        self._option = (socket.IPPROTO_TCP, socket.TCP_QUICKACK, 1)
-        self._quick_ack()
-
-    def _quick_ack(self) -> None:
-        try:
-            self._sock.setsockopt(*self._option)
-        except OSError:  # closed meanwhile: the next receive reports it
-            pass
-
-    def recv(self, size: int, *flags: int) -> bytes:
-        data = self._sock.recv(size, *flags)
-        self._quick_ack()
-        return data
-
-    def __getattr__(self, name: str) -> Any:
-        return getattr(self._sock, name)
-
-
-def quick_ack(sock: Any) -> Any:
-    """``sock`` wrapped in a QuickAckSocket where the OS has TCP_QUICKACK (Linux), else ``sock``."""
-    import socket
-
-    if not hasattr(socket, "TCP_QUICKACK") or isinstance(sock, QuickAckSocket):
-        return sock
-    return QuickAckSocket(sock)
-
-
-def rfc2217_class() -> Any:
-    """``Rfc2217Port``: pyserial's RFC 2217 client with waits sized for a servo bus.
-
-    pyserial 3.5's client (``serial/rfc2217.py``) renegotiates every port
-    setting (rate, data bits, parity, stop bits, flow control) whenever
-    ``timeout`` is set, and the Bus sets it before every read; each answer is
-    looked for only every 50 ms, and ``reset_input_buffer`` (a PURGE, before
-    every request) waits the same. That made every DYNAMIXEL exchange take
-    over 100 ms. Here a timeout is only a local setting (reads wait on the
-    local queue), the settings go to the server only when they change, and
-    acknowledgements are polled every millisecond, within the same bound
-    (``?timeout=S`` in the URL, 3 s by default). The quickest acknowledgement
-    is kept as ``round_trip_s``: the Bus's first estimate of the network's
-    round trip. The socket acknowledges at once (``QuickAckSocket``). Built on
-    first use, keeping serial out of import time.
-    """
-    global _RFC2217_CLASS
-    if _RFC2217_CLASS is not None:
-        return _RFC2217_CLASS
-    import struct
-    import threading
-    import time
-    import warnings
-    from queue import Empty
-
-    from serial import rfc2217
-    from serial.serialutil import SerialBase, SerialException
-
-    def await_answers(port: Any, items: List[Any], what: str, start: float) -> None:
-        """Wait for the server to acknowledge ``items``, set at ``start`` (before they were sent:
-        the reader thread may take the answer while the sender still holds the GIL)."""
-        deadline = time.monotonic() + port._network_timeout
-        while True:
-            if all(item.active for item in items):  # raises ValueError when the server refused
-                taken = time.monotonic() - start
-                if port.round_trip_s is None or taken < port.round_trip_s:
-                    port.round_trip_s = taken  # the quickest: TCP and polling only ever add to a round trip
-                return
-            if port._thread is None or not port._thread.is_alive():
-                raise SerialException(f"the RFC 2217 server hung up before it acknowledged {what}")
-            if time.monotonic() >= deadline:
-                raise SerialException(f"the RFC 2217 server did not acknowledge {what} within {port._network_timeout:g} s")
-            time.sleep(RFC2217_POLL_S)
-
-    modem_lines = {
-        rfc2217.SET_CONTROL_DTR_ON, rfc2217.SET_CONTROL_DTR_OFF, rfc2217.SET_CONTROL_RTS_ON, rfc2217.SET_CONTROL_RTS_OFF,
-    }
-
-    class Rfc2217Port(rfc2217.Serial):
-        """RFC 2217 client: settings sent when they change, answers polled every millisecond."""
-
-        _sent_settings: Optional[tuple] = None
-        _sent_flow: Optional[bytes] = None
-        round_trip_s: Optional[float] = None  # the quickest acknowledgement from the server, seconds
-
-        def _set_timeout(self, timeout: Optional[float]) -> None:
-            if timeout is not None and timeout < 0:
-                raise ValueError(f"Not a valid timeout: {timeout!r}")
-            self._timeout = timeout  # read() waits on the local queue: nothing to tell the server
-
-        timeout = property(SerialBase.timeout.fget, _set_timeout)
-
-        def open(self) -> None:
-            self._sent_settings = self._sent_flow = self.round_trip_s = None
-            try:
-                with warnings.catch_warnings():  # pyserial 3.5 calls Thread.setDaemon()
-                    warnings.simplefilter("ignore", DeprecationWarning)
-                    super().open()
-            except (SerialException, OSError, ValueError) as error:
-                said = self._text_received()
-                if said:  # ser2net, its port taken: "Port already in use", then it hangs up
-                    busy = " (port busy)" if "in use" in said.lower() or "busy" in said.lower() else ""
-                    raise SerialException(f"the RFC 2217 server refused the connection{busy}: {said!r}") from error
-                raise
-
-        def read(self, size: int = 1) -> bytes:
-            """pyserial's read, then whatever is already queued, up to ``size``, taken at once.
-
-            pyserial's stops after one byte once its timeout has expired, and with
-            timeout 0 always: a reply already in at the deadline (``Bus._final_events``,
-            a process woken late) came back one byte, and was thrown away as truncated.
-            """
-            data = bytearray(super().read(size))
-            queue = self._read_buffer
-            while len(data) < size and queue is not None:
-                try:
-                    chunk = queue.get_nowait()
-                except Empty:
-                    break
-                if chunk is None:  # the reader thread's "connection lost": leave it for the next read
-                    queue.put(None)
-                    break
-                data += chunk
-            return bytes(data)
-
-        def _text_received(self) -> str:
-            """What the server sent as data before hanging up, as text (its reason, if any)."""
-            chunks = bytearray()
-            queue = self._read_buffer
-            while queue is not None and queue.qsize():
-                chunk = queue.get(False)
-                if chunk is None:
-                    break
-                chunks += chunk
-            return chunks.decode("ascii", "replace").strip()[:200]
-
-        def _internal_raw_write(self, data: bytes) -> None:
-            try:
-                super()._internal_raw_write(data)
-            except OSError as error:
-                if threading.current_thread() is self._thread:
-                    return  # answering the server as it hangs up: read what it said, then stop
-                raise SerialException(f"connection failed (socket error): {error}") from error
-
-        def _telnet_read_loop(self) -> None:
-            if self._socket is not None:  # this thread does every receive: wrap before the first
-                self._socket = quick_ack(self._socket)
-            try:
-                super()._telnet_read_loop()
-            except Exception:  # the server hung up while this thread answered it (EPIPE):
-                if self._read_buffer is not None:  # read() then fails with "reader thread died"
-                    self._read_buffer.put(None)  # instead of a traceback from the thread
-
-        def _reconfigure_port(self) -> None:
-            if self._socket is None:
-                raise SerialException("Can only operate on open ports")
-            if self._thread is None or not self._thread.is_alive():  # even for an unchanged rate:
-                raise SerialException("the connection to the RFC 2217 server was lost")  # a lost port fails
-            if not 0 < self._baudrate < 2 ** 32:
-                raise ValueError(f"invalid baudrate: {self._baudrate!r}")
-            wanted = (self._baudrate, self._bytesize, self._parity, self._stopbits)
-            if wanted != self._sent_settings:
-                settings = self._rfc2217_port_settings
-                start = time.monotonic()
-                settings["baudrate"].set(struct.pack("!I", self._baudrate))
-                settings["datasize"].set(struct.pack("!B", self._bytesize))
-                settings["parity"].set(struct.pack("!B", rfc2217.RFC2217_PARITY_MAP[self._parity]))
-                settings["stopsize"].set(struct.pack("!B", rfc2217.RFC2217_STOPBIT_MAP[self._stopbits]))
-                await_answers(self, list(settings.values()), f"{self._baudrate} bps {self._bytesize}{self._parity}{self._stopbits}", start)
-                self._sent_settings = wanted
-            if self._rtscts and self._xonxoff:
-                raise ValueError("xonxoff and rtscts together are not supported")
-            flow = (
-                rfc2217.SET_CONTROL_USE_HW_FLOW_CONTROL if self._rtscts
-                else rfc2217.SET_CONTROL_USE_SW_FLOW_CONTROL if self._xonxoff
-                else rfc2217.SET_CONTROL_USE_NO_FLOW_CONTROL
-            )
-            if flow != self._sent_flow:
-                self.rfc2217_set_control(flow)
-                self._sent_flow = flow
-
-        def rfc2217_set_control(self, value: bytes) -> None:
-            item = self._rfc2217_options["control"]
-            start = time.monotonic()
-            item.set(value)
-            if self._ignore_set_control_answer or value in modem_lines:
-                # DYNAMIXEL uses no modem lines, and a server whose device has none (ser2net
-                # 4.3 on a pty) never answers DTR/RTS: pyserial waited 3 s, then failed the open
-                return
-            await_answers(self, [item], "a control line setting", start)
-
-        def rfc2217_send_purge(self, value: bytes) -> None:
-            item = self._rfc2217_options["purge"]
-            start = time.monotonic()
-            item.set(value)
-            await_answers(self, [item], "a buffer purge", start)
-
-    _RFC2217_CLASS = Rfc2217Port
-    return Rfc2217Port
 
 
 def port_error(url: str, baud: int, error: BaseException) -> PortError:

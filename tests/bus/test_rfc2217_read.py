@@ -7,7 +7,7 @@ from queue import Queue
 
 import pytest
 
-from dxlcli.bus.ports import rfc2217_class
+from dxlcli.bus.rfc2217 import Rfc2217Port
 
 PING_REPLY = bytes.fromhex("FFFFFD0001070055 00FC033059 43".replace(" ", ""))
 
@@ -15,7 +15,7 @@ PING_REPLY = bytes.fromhex("FFFFFD0001070055 00FC033059 43".replace(" ", ""))
 def _port_with(queued):
     """An Rfc2217Port that looks open, its reader thread's queue holding ``queued`` (one item a byte, as
     pyserial's thread puts them; None is its "connection lost"). No server: nothing is sent."""
-    port = rfc2217_class()(None)
+    port = Rfc2217Port(None)
     port.is_open = True
     port._thread = threading.current_thread()  # alive, as a reader thread would be
     port._read_buffer = Queue()
