@@ -134,7 +134,7 @@ def parse_only(data: bytes) -> int:
 def summary(data: bytes) -> int:
     """As `dxl frame decode --summary` runs: a counting-only DecodeRun."""
     from dxlcli.capture import iter_records
-    from dxlcli.ops.capture_summary import DecodeRun
+    from dxlcli.capture.run import DecodeRun
 
     run = DecodeRun(summary=True, show=False)
     for _ in run.entries(iter_records(((c, None) for c in chunks(data)))):
@@ -143,7 +143,7 @@ def summary(data: bytes) -> int:
 
 
 def _entries(data: bytes):
-    from dxlcli.ops.frames import decode_chunks
+    from dxlcli.capture.decode import decode_chunks
     from dxlcli.ops.naming import stream_namer
 
     return decode_chunks(((c, None) for c in chunks(data)), stream_namer())  # as `frame decode` names items
@@ -203,7 +203,8 @@ def text(data: bytes) -> int:
 def errors_only(data: bytes) -> int:
     """--errors-only --format jsonl: records a filter drops cost less than the entries it keeps."""
     from dxlcli.capture import iter_records
-    from dxlcli.ops.capture_summary import DecodeRun, EntryFilter
+    from dxlcli.capture.filters import EntryFilter
+    from dxlcli.capture.run import DecodeRun
     from dxlcli.ops.naming import stream_namer
 
     namer = stream_namer()
@@ -224,7 +225,7 @@ STAGES: List[tuple] = [
 
 def timed(function: Callable[[bytes], int], data: bytes, repeat: int) -> float:
     """Best CPU time of ``repeat`` runs: CPU, not wall, time, so other work on the machine counts less."""
-    from dxlcli.ops.frames import relaxed_gc
+    from dxlcli.ops.capture_io import relaxed_gc
 
     best = float("inf")
     for _ in range(repeat):
@@ -248,9 +249,10 @@ MEMORY_CHILD = """
 import resource, sys
 sys.path.insert(0, sys.argv[1])
 from dxlcli.capture import iter_records, open_capture
-from dxlcli.ops.capture_summary import CaptureSummary
+from dxlcli.capture.decode import decode_chunks
+from dxlcli.capture.summary import CaptureSummary
+from dxlcli.ops.capture_io import relaxed_gc
 from dxlcli.ops.entry_json import entry_json as dumps
-from dxlcli.ops.frames import decode_chunks, relaxed_gc
 with open(sys.argv[2], "rb") as handle, relaxed_gc():
     capture = open_capture(handle, "auto", sys.argv[2])
     n = 0
@@ -333,22 +335,23 @@ def main() -> None:
     print(f"stream: {len(data) / 1e6:.1f} MB built in {time.perf_counter() - started:.1f} s; "
           f"{parse_only(data[:1_000_000])} events in its first MB")
     wanted = {s.strip() for s in args.stages.split(",") if s.strip()}
+    from dxlcli.ops import entry_json as writer
     from dxlcli.protocol import accel
 
     print(f"Python {sys.version.split()[0]}, one core, {loop_ns():.1f} ns per empty loop iteration, load {os.getloadavg()[0]:.1f}; "
           f"CPU time; ratios = MB/s over the {BUS_MB_S:.2f} MB/s of a 10.5 Mbps bus, and over the {TARGET_MB_S:.0f} MB/s target")
     print(f"speed-ups: {accel.status()}")
-    built = (accel.take_frames, accel.compact_json)
+    built = (accel.take_frames, writer.compact_json)
     paths = [("C", built), ("Python", (None, None))] if built[0] is not None and not args.pure_only else [("Python", (None, None))]
     for name, function in STAGES:
         if wanted and name.split()[0].lower() not in wanted:
             continue
-        for path, (accel.take_frames, accel.compact_json) in paths:
+        for path, (accel.take_frames, writer.compact_json) in paths:
             seconds = timed(function, data, args.repeat)
             rate = len(data) / seconds / 1e6
             label = f"{name} ({path})"
             print(f"  {label:<20} {seconds:6.2f} s  {rate:6.2f} MB/s  x{rate / BUS_MB_S:5.1f} bus  x{rate / TARGET_MB_S:5.2f} target")
-        accel.take_frames, accel.compact_json = built
+        accel.take_frames, writer.compact_json = built
     if args.cli:
         cli(data)
     if not args.skip_memory:

@@ -181,9 +181,8 @@ def slow_servos_in_process(n: int) -> Tuple[int, int, List[str]]:
             answered += ok
             sent += count
             lines.append(f"  in process, latency {latency_ms:>2} ms, {baud:>7} bps, ID {servo_id}: {ok}/{count} answered, window {window:.2f} ms")
-    from dxlcli.sim import world
-
-    world.forget_buses()  # let the bus file go: the `dxl sim serve` started next would be refused it as busy
+    from dxlcli.sim import buses
+    buses.forget_buses()  # let the bus file go: the `dxl sim serve` started next would be refused it as busy
     return answered, sent, lines
 
 

@@ -75,7 +75,7 @@ def sdk_scan(stagger: str) -> Tuple[float, Set[Tuple[int, int]]]:
 def declared_s(max_id: int) -> float:
     """What dxlcli says a scan must wait: each rate's broadcast window and the ping's own wire time, plus
     what its line test plan costs for servos at these rates (test pings, or a second round and fewer pings)."""
-    from dxlcli.bus import wire_time
+    from dxlcli.protocol.rates import wire_time
     from dxlcli.ops.scan import broadcast_window, line_test_plan
 
     latency = 0.0  # sim:// without latency= declares none

@@ -163,7 +163,7 @@ def expected(path: Path, kind: str, baud: int) -> Tuple[bytes, int, float]:
     """The request, the reply bytes it gets and when its last byte is due (s after the write),
     from the simulator's own model (a SimBus of the same bus file, in this process)."""
     from dxlcli.sim.busfile import load_bus_file
-    from dxlcli.sim.world import wire_time
+    from dxlcli.protocol.rates import wire_time
 
     bus = load_bus_file(path)
     data = request(kind, baud)

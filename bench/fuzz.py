@@ -187,7 +187,7 @@ def run_atheris(target: str, runs: int) -> None:
         if outcome.kind not in ("ok", "rejected") and not outcome.known:
             raise RuntimeError(f"{outcome.kind} {outcome.signature}: {outcome.message}")
 
-    import dxlcli.capture.detect, dxlcli.capture.pairing, dxlcli.ops.plan, dxlcli.ops.restore, dxlcli.sim.world  # noqa: F401,E401
+    import dxlcli.capture.detect, dxlcli.capture.pairing, dxlcli.ops.plan, dxlcli.ops.restore, dxlcli.sim.busfile, dxlcli.sim.world  # noqa: F401,E401
 
     atheris.instrument_all()  # coverage feedback from every loaded module, dxlcli included
     # libFuzzer's own -timeout guards hangs here (it owns SIGALRM, so run_one gets no limit)

@@ -26,7 +26,8 @@ from dxlcli.ops.items import ping_ids, read_items, resolve, set_torque, write_it
 from dxlcli.ops.records import Reading, ServoInfo
 from dxlcli.ops.scan import scan_bus
 from dxlcli.ops.session import Session
-from dxlcli.ops.targets import MAX_ID, parse_baud, parse_bauds
+from dxlcli.ops.targets import MAX_ID, parse_bauds
+from dxlcli.protocol.rates import parse_baud
 from dxlcli.registry import to_unit
 
 __all__ = ["Connection", "connect"]

@@ -29,11 +29,10 @@ def backups_in_tmp(tmp_path, monkeypatch):
 @pytest.fixture(autouse=True)
 def fresh_simulator():
     """Every test starts with no in-process simulated bus (bus files are read again)."""
-    from dxlcli.sim import world
-
-    world.forget_buses()
+    from dxlcli.sim import buses
+    buses.forget_buses()
     yield
-    world.forget_buses()
+    buses.forget_buses()
 
 
 def make_runner() -> CliRunner:
@@ -89,18 +88,15 @@ def dxl(bench: Path) -> Dxl:
     return Dxl(f"sim://{bench}")
 
 
-def _speedups_built() -> bool:
-    try:
-        import _dxlcli_speedups  # noqa: F401
-    except ImportError:
-        return False
-    return True
-
-
 @pytest.fixture(scope="module", params=["c", "python"])
 def both_parsers(request):
     """Runs a module twice: with the parser's C speed-up (skipped when it was not
-    built) and in pure Python. Module-scoped, so hypothesis tests can use it."""
+    built) and in pure Python. Module-scoped, so hypothesis tests can use it.
+
+    The third decoder, the Bus's fast path for one reply (``parser.clean_status``),
+    has no switch: ``tests.fuzz.helpers.check_status_paths`` holds it equal to the
+    parser in whichever mode this sets (and, in the C run, the C events equal to
+    pure Python's), so a module using both checks all three paths against each other."""
     from dxlcli.protocol import accel
 
     if request.param == "c" and accel.take_frames is None:

@@ -1,9 +1,10 @@
 """The import rule: errors <- protocol <- registry <- {capture, bus, sim} <- ops <- cli.
 
 protocol uses only the standard library (and its own optional C speed-up,
-_dxlcli_speedups, built from dxlcli/protocol/_speedups.c); bus never imports registry, and meets
-the simulator only through its URL registration; ops never imports click or
-rich; cli reaches the rest only through ops, registry and errors.
+_dxlcli_speedups, built from dxlcli/protocol/_speedups.c, which it loads by
+name); bus never imports registry, and meets the simulator only through its
+URL registration; ops never imports click or rich; cli reaches the rest only
+through ops, registry and errors, and protocol.rates for a typed baud rate.
 """
 
 import ast
@@ -20,13 +21,14 @@ RULES = {
     "errors": (set(), set()),
     "protocol": ({"errors", "protocol"}, {"_dxlcli_speedups"}),
     "registry": ({"errors", "registry"}, {"yaml"}),
-    "capture": ({"errors", "protocol", "capture"}, set()),
+    "capture": ({"errors", "protocol", "registry", "capture"}, set()),  # registry: item names (capture.naming)
     "bus": ({"errors", "protocol", "bus", "sim.__init__"}, {"serial"}),
     "sim": ({"errors", "yamlfile", "protocol", "registry", "sim"}, {"serial", "yaml"}),
     "ops": ({"errors", "yamlfile", "protocol", "registry", "capture", "bus", "sim", "ops"}, {"yaml", "serial"}),
     "yamlfile": ({"errors"}, {"yaml"}),
-    "cli": ({"errors", "ops", "registry", "cli", "version"}, {"click", "rich", "serial"}),
-    "api": ({"errors", "ops", "registry", "bus", "api"}, set()),  # the Python API: never cli, click or rich
+    # cli also parses a typed baud rate with protocol.rates: the simulator shares that parser, so it cannot live in ops
+    "cli": ({"errors", "ops", "registry", "cli", "version", "protocol.rates"}, {"click", "rich", "serial", "plotext"}),  # plotext: dxl plot, an optional extra
+    "api": ({"errors", "ops", "registry", "bus", "api", "protocol.rates"}, set()),  # the Python API: never cli, click or rich
     "schemas": ({"schemas"}, set()),  # the shipped JSON Schemas: standard library only
 }
 def is_stdlib(top: str) -> bool:
@@ -90,6 +92,7 @@ def test_module_respects_the_import_rule(path):
         ("dxlcli.registry", ("serial", "click", "rich", "yaml")),  # yaml only once a table is loaded
         ("dxlcli.cli", ("serial", "rich", "yaml", "dxlcli.protocol", "dxlcli.bus")),
         ("dxlcli.ops.scan", ("click", "rich")),
+        ("dxlcli.capture", ("serial", "click", "rich", "yaml", "dxlcli.registry", "dxlcli.ops")),
         ("dxlcli", ("serial", "click", "rich", "yaml", "dxlcli.bus", "dxlcli.ops", "dxlcli.api")),  # exports load on use
         ("dxlcli.api", ("click", "rich", "dxlcli.cli")),
     ],
@@ -98,3 +101,48 @@ def test_importing_a_layer_loads_nothing_heavier(module, forbidden):
     code = f"import sys, {module}; print([m for m in {list(forbidden)!r} if m in sys.modules])"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
     assert out.stdout.strip() == "[]", out.stderr
+
+
+def test_the_parser_loads_no_ops_module():
+    """protocol.accel (the C speed-ups) is loaded by the parser: it must not pull ops in as a side effect."""
+    code = "import dxlcli.protocol.parser, sys; print([m for m in sys.modules if m.startswith('dxlcli.ops')])"
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]", out.stderr
+
+
+def _module_name(path: Path) -> str:
+    parts = ("dxlcli",) + path.relative_to(PACKAGE).with_suffix("").parts
+    return ".".join(parts[:-1] if parts[-1] == "__init__" else parts)
+
+
+def _import_graph():
+    """Every dxlcli module -> the dxlcli modules it imports, at the top or inside a function."""
+    names = {_module_name(path): path for path in PACKAGE.rglob("*.py")}
+    graph = {}
+    for name, path in names.items():
+        targets = set()
+        for node in ast.walk(ast.parse(path.read_text(), str(path))):
+            if isinstance(node, ast.ImportFrom) and node.level == 0 and (node.module or "").startswith("dxlcli"):
+                for alias in node.names:
+                    full = f"{node.module}.{alias.name}"
+                    targets.add(full if full in names else node.module)
+            elif isinstance(node, ast.Import):
+                targets.update(alias.name for alias in node.names if alias.name.startswith("dxlcli"))
+        graph[name] = {target for target in targets if target in names and target != name}
+    return graph
+
+
+def test_no_module_imports_itself_through_others():
+    """An import circle (even one broken up by an import inside a function) makes each module's
+    meaning depend on import order: sim.busfile <-> sim.world was one."""
+    graph = _import_graph()
+
+    def reaches(start, goal, seen):
+        for target in graph[start]:
+            if target == goal or (target not in seen and not seen.add(target) and reaches(target, goal, seen)):
+                return True
+        return False
+
+    circles = sorted(name for name in graph if reaches(name, name, set()))
+    assert circles == []

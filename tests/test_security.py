@@ -161,7 +161,7 @@ def _load_dump(path: Path):
 
 
 def _load_bus(path: Path):
-    from dxlcli.sim.world import load_bus_file
+    from dxlcli.sim.busfile import load_bus_file
 
     return load_bus_file(path)
 
@@ -170,7 +170,7 @@ LOADERS = {"plan": _load_plan, "dump": _load_dump, "bus file": _load_bus}
 
 
 def test_read_text_refuses_more_than_one_mib(tmp_path):
-    from dxlcli.ops.yamlfile import MAX_FILE_BYTES, read_text
+    from dxlcli.yamlfile import MAX_FILE_BYTES, read_text
 
     assert MAX_FILE_BYTES == ONE_MIB
     assert len(read_text(_big(tmp_path / "ok.yaml", ONE_MIB), "plan")) == ONE_MIB

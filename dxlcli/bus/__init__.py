@@ -1,6 +1,6 @@
 """The bus client: ports and transactions. Works on raw addresses; never imports registry."""
 
-from dxlcli.bus.client import DEFAULT_RETRIES, BroadcastResult, Bus, PingReply, RoundTrip, raise_for_status, wire_time
+from dxlcli.bus.client import DEFAULT_RETRIES, BroadcastResult, Bus, PingReply, RoundTrip, raise_for_status
 from dxlcli.bus.ports import PortInfo, adapter_latency_s, is_network_url, latency_timer_ms, list_ports, open_port, pick_default_port
 
 __all__ = [
@@ -17,5 +17,4 @@ __all__ = [
     "open_port",
     "pick_default_port",
     "raise_for_status",
-    "wire_time",
 ]

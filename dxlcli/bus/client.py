@@ -14,10 +14,11 @@ the packet in progress, so nothing spins. Never imports registry.
 
 Speed (see bench/ and docs/performance.md): a unicast exchange reads the
 reply the way the general path would (the shortest packet, then what its
-length field promises) and, when those bytes are exactly one clean status
-packet from the ID asked, takes it without a StreamParser; anything else
-(an echo, garbage, stuffing, a wrong size) goes on through the parser with
-the bytes already read, so results never differ. Encoded requests for
+length field promises) and, when those bytes start with one clean status
+packet from the ID asked, takes it without a StreamParser
+(``protocol.parser.clean_status``); anything else (an echo, garbage, a bad
+CRC, a wrong size) goes on through the parser with the bytes already read,
+so results never differ. Encoded requests for
 reads and pings are kept per (ID, address, length). Timeouts are the same.
 """
 
@@ -30,7 +31,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, Iterable, List, Mapping, Optional, Sequence, Set, Tuple
 
 from dxlcli.bus.ports import is_network_url
-from dxlcli.errors import BadReplyError, DeviceError, NoReplyError, PortError
+from dxlcli.errors import BadReplyError, DeviceError, InputError, NoReplyError, PortError
 from dxlcli.protocol import (
     BROADCAST_ID,
     BadFrame,
@@ -39,12 +40,13 @@ from dxlcli.protocol import (
     StatusPacket,
     StreamParser,
     builders,
-    crc16,
     describe_error,
     encode_instruction,
     split_fast_reply,
 )
 from dxlcli.protocol.instructions import ERROR_MEANINGS
+from dxlcli.protocol.parser import clean_status
+from dxlcli.protocol.rates import wire_time
 
 PING_REPLY_BYTES = 14
 STATUS_OVERHEAD = 11  # header(4) ID LEN(2) INST ERR CRC(2)
@@ -54,15 +56,12 @@ DEFAULT_RETRIES = 2
 MAX_REPLY_LENGTH = 4096  # the length field the parser accepts from a servo
 SHORTEST_PACKET = 10  # what the parser asks for first (a ping, or our own echo of one)
 STATUS_HEADER = b"\xff\xff\xfd\x00"
-STATUS_INSTRUCTION = 0x55
 TIMEOUT_SLACK_S = 0.0002  # a read may end this much after (or before) the deadline rather than retune the port
 PREPARED_MAX = 512  # encoded requests kept per Bus (a control loop reuses a handful)
 ROUND_TRIP_KEEP = 16  # replies a network link's round trip is learnt from (the latest)
 ROUND_TRIP_CEILING_S = 0.5  # the most a learnt allowance may be; slower links need --timeout
 _monotonic = time.monotonic
-_new = object.__new__
 _PING = int(Instruction.PING)  # a plain int: comparing a byte with the IntEnum costs more on the hot path
-_PREFIX_CRC: Dict[int, int] = {}  # ID | total length << 8 -> CRC of a status packet's first 8 bytes
 
 Traffic = Callable[[str, bytes], None]  # ("tx" | "rx", bytes)
 
@@ -77,11 +76,6 @@ def _set_timeout(port: Any, remaining: float) -> None:
     current = port.timeout
     if current is None or not -TIMEOUT_SLACK_S <= current - remaining <= TIMEOUT_SLACK_S:
         port.timeout = remaining
-
-
-def wire_time(n_bytes: int, baud: int) -> float:
-    """Seconds to move ``n_bytes`` at ``baud``: 10 bits a byte (start, 8 data, stop)."""
-    return n_bytes * 10.0 / baud
 
 
 @dataclass(frozen=True)
@@ -446,9 +440,11 @@ class Bus:
             starts.append(sent)
             deadline = sent + window
             raw = self._read_reply(servo_id, deadline, first)
-            status = self._clean_status(raw, servo_id, data_length)
+            status = clean_status(raw, servo_id, data_length, MAX_REPLY_LENGTH)
             if status is None:
                 status = self._parse_reply(raw, servo_id, data_length, deadline, corrupt)
+            elif status.error & 0x80:
+                self.alerts[servo_id] = status.error  # as _parse_reply's accept notes it
             if status is not None:
                 if round_trip is not None and (not attempt or not round_trip.samples):
                     self._learn(starts[0], len(wire), STATUS_OVERHEAD + data_length)
@@ -514,40 +510,6 @@ class Bus:
         parser = StreamParser(max_length=MAX_REPLY_LENGTH)
         corrupt += self._collect(accept, lambda: bool(got), deadline, parser, parser.feed(raw) if raw else ())
         return got[0] if got else None
-
-    def _clean_status(self, raw: bytes, servo_id: int, data_length: int) -> Optional[StatusPacket]:
-        """``raw`` as a status from ``servo_id`` when it starts with one that needs no parser, else None.
-
-        None for anything the parser would treat differently: another ID or
-        instruction, a bad CRC or length, stuffing to remove, a reply of the
-        wrong size. Bytes after the packet are ignored, as the parser path
-        ignores them once it has its reply.
-        """
-        size = len(raw)
-        if size < STATUS_OVERHEAD or raw[7] != STATUS_INSTRUCTION or raw[4] != servo_id or raw[:4] != STATUS_HEADER:
-            return None
-        total = 7 + (raw[5] | (raw[6] << 8))
-        end = total - 2
-        if not STATUS_OVERHEAD <= total <= size or total > 7 + MAX_REPLY_LENGTH:
-            return None
-        prefix = _PREFIX_CRC.get(servo_id | (total << 8))  # FF FF FD 00 ID LEN LEN 55 repeats: its CRC is kept
-        if prefix is None:
-            if len(_PREFIX_CRC) >= PREPARED_MAX:
-                _PREFIX_CRC.clear()
-            prefix = _PREFIX_CRC[servo_id | (total << 8)] = crc16(raw[:8])
-        if crc16(raw[8:end], prefix) != raw[end] | (raw[end + 1] << 8) or raw.find(b"\xff\xff\xfd", 7, end) >= 0:
-            return None
-        error = raw[8]
-        if error & 0x7F == 0 and end - 9 != data_length:
-            return None
-        status = _new(StatusPacket)  # frozen dataclass: fill it as the parser does, without __init__
-        fields = status.__dict__
-        fields["servo_id"] = servo_id
-        fields["error"] = error
-        fields["params"] = raw[9:end]
-        if error & 0x80:
-            self.alerts[servo_id] = error
-        return status
 
     def _prepare(self, key: tuple, build: Callable[..., InstructionPacket], *args: int) -> Tuple[InstructionPacket, bytes]:
         """The packet and wire bytes ``build(*args)`` gives; kept under ``key`` when every arg is an int.
@@ -745,8 +707,14 @@ class Bus:
         entry = self._prepared.get(key) if type(servo_id) is type(address) is type(length) is int else None
         packet, wire = entry or self._prepare(key, builders.read, servo_id, address, length)
         if self.status_return_levels or servo_id == BROADCAST_ID:
+            # nothing would come back: refused before anything is sent
+            if servo_id == BROADCAST_ID:
+                raise InputError(f"a read cannot go to the broadcast ID {BROADCAST_ID}; read one ID at a time")
+            if not self._expects_status(servo_id, True):
+                raise DeviceError(f"ID {servo_id} answers pings only (Status Return Level 0), so a read gets no reply; "
+                                  f"set it to 2 first: dxl write {servo_id} 'Status Return Level' 2", servo_id)
             status = self._single(packet, length, True, wire)
-            assert status is not None  # reads always answer at levels 1 and 2
+            assert status is not None  # reads answer at levels 1 and 2 (level 0 and broadcast were refused above)
         else:  # the common case, one call shorter: no level is known, so the servo answers
             status = self._exchange_one(packet, wire, servo_id, length, None)
             if status.error & 0x7F:

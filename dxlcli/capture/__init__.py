@@ -8,7 +8,17 @@
     pairing.py    parser events -> records: replies tied to requests, latency, retries
     detect.py     open_capture(): which of the above
 
-Imports protocol and errors; never registry, bus, click or rich.
+and what a capture says, from its records:
+
+    decode.py     records -> JSON-ready entries (fields, summary line, pairing)
+    naming.py     StreamNamer: item names per ID from the control tables
+    filters.py    EntryFilter: --id, --instruction, --item, --errors-only
+    summary.py    CaptureSummary: the --summary counters
+    run.py        DecodeRun: records in, selected entries out, counted
+
+Imports protocol and errors, and (naming.py only) the registry; never bus,
+click or rich. This package's own import loads neither the registry nor the
+analysis modules: import them by name.
 """
 
 from dxlcli.capture.detect import INPUT_FORMATS, Capture, hex_argument_chunks, open_capture

@@ -50,7 +50,7 @@ With --model, ADDRESS may be an item name and a write's value a number:
 @quiet_option
 def encode_command(instruction: str, args: Tuple[str, ...], model: Optional[str]) -> None:
     from dxlcli.cli import render
-    from dxlcli.ops.frames import build_packet, encode_result
+    from dxlcli.ops.frame_build import build_packet, encode_result
 
     resolve = None
     if model:
@@ -132,41 +132,19 @@ def decode_command(
       dxl frame decode --file big.bin --format jsonl | jq .summary
     """
     from dxlcli.cli import render
-    from dxlcli.ops.capture_summary import DecodeRun, EntryFilter
-    from dxlcli.ops.frames import argument_chunks, iter_records, open_capture_file, relaxed_gc
-    from dxlcli.ops.naming import stream_namer
+    from dxlcli.ops.capture_io import select_entries
+    from dxlcli.ops.frame_decode import decode_source, open_source
 
     input_format, jsonl = _formats(fmt)
     as_json = app().json  # a list: one object per packet or skipped run
     if hex_args and file:
         raise InputError("give frames as arguments or with --file, not both")
-    namer = stream_namer(model, bus_file)
-    selected = EntryFilter(ids, instructions, item, errors_only, namer)
-    handle = None
-    if hex_args:
-        if input_format not in ("auto", "hex"):
-            what = "--format bin reads a file or stdin, not arguments" if input_format == "bin" else (
-                f"--format {input_format} reads a file or stdin; arguments are hex")
-            raise InputError(what)
-        chunks, described = argument_chunks(hex_args), "hex"
-    else:
-        if file is None and sys.stdin.isatty():
-            raise InputError("no frames given: pass hex as arguments, use --file PATH, or pipe them on stdin")
-        capture, handle = open_capture_file(file, input_format, sample_rate, None if file else sys.stdin.buffer)
-        for text in capture.notes:
-            render.note(text)
-        chunks, described = capture.chunks(), capture.description
-    run = DecodeRun(namer, selected, units, summary, described, show=not summary)
+    namer, selected = select_entries(model, bus_file, ids, instructions, item, errors_only)
+    source = open_source(hex_args, file, input_format, sample_rate, sys.stdin)
+    for text in source.notes:
+        render.note(text)
     writer = render.EntryWriter("jsonl" if jsonl else "json" if as_json else "text")
-    try:
-        with relaxed_gc():
-            for entry in run.entries(iter_records(chunks, max_length)):
-                writer.write(entry)
-    finally:
-        if handle is not None and file:
-            handle.close()
-    if not run.seen:
-        raise InputError("no bytes to decode")
+    run = decode_source(source, writer.write, namer, selected, units, summary, max_length)
     if summary:
         (render.emit_json_line if jsonl else render.emit_json if as_json else render.capture_summary)(run.summary())
     else:

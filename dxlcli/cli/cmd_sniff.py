@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import datetime
 from typing import Optional, Tuple
 
 import click
@@ -49,56 +48,30 @@ def sniff(
       dxl sniff -p /dev/ttyUSB1 -b 57600 --id 3 --errors-only --save bus.csv
       dxl sniff -p /dev/ttyUSB1 -b 1M --summary --duration 10
     """
-    import time
-
     from dxlcli.cli import render
     from dxlcli.errors import PortError
-    from dxlcli.ops import frames
-    from dxlcli.ops.capture_summary import DecodeRun, EntryFilter
-    from dxlcli.ops.naming import stream_namer
+    from dxlcli.ops import sniff as sniffing
+    from dxlcli.ops.capture_io import select_entries
 
     settings = app()
-    namer = stream_namer(model, bus_file)
-    selected = EntryFilter(ids, instructions, item, errors_only, namer)
+    namer, selected = select_entries(model, bus_file, ids, instructions, item, errors_only)
     url = settings.port_url()
-    port = frames.open_listen_port(url, settings.baud)
-    save = sniffer = None
-    try:
-        if save_path:
-            started = datetime.datetime.now(datetime.timezone.utc).replace(microsecond=0).isoformat()
-            save = frames.save_capture(save_path, f"dxl sniff {url} at {settings.baud} bps, started {started}; time: seconds since the start")
-        sniffer = frames.Sniffer(port, save, max_length=max_length)
-        run = DecodeRun(namer, selected, units, summary, f"live, {url} at {settings.baud} bps")
-        writer = render.EntryWriter("jsonl" if settings.json else "text", flush=True)
-        deadline = None if duration is None else time.monotonic() + duration
-        if not settings.quiet:
-            render.note(f"listening on {url} at {settings.baud} bps (never transmitting); Ctrl-C to stop")
-        lost: Optional[frames.PortLost] = None
-        try:
-            for entry in run.entries(sniffer.records((lambda: time.monotonic() >= deadline) if deadline else None)):
-                writer.write(entry)
-        except KeyboardInterrupt:
-            pass
-        except frames.PortLost as error:
-            lost = error
-        for entry in run.entries(sniffer.finish()):
-            writer.write(entry)
-        lost = lost or sniffer.lost
-        writer.close()
-        if summary:
-            (render.emit_json_line if settings.json else render.capture_summary)(run.summary())
-        saved = f"; saved to {save_path}" if save_path else ""
-        if sniffer.dropped:
-            render.note(f"warning: decoding fell behind the bus: {sniffer.dropped} of the bytes heard were not decoded"
-                        f"{' (they are in ' + save_path + ')' if save_path else ''}; use --summary or filters, or --save and decode later")
-        if lost is not None:
-            raise PortError(f"port {url} failed while listening: {lost}; is the adapter still plugged in? "
-                            f"{sniffer.bytes_in} bytes heard in {sniffer.elapsed():.1f} s{saved}")
-        if not settings.quiet:
-            render.note(f"{sniffer.bytes_in} bytes heard in {sniffer.elapsed():.1f} s{saved}")
-    finally:
-        if sniffer is not None:
-            sniffer.reader.stop()  # before the port closes under it
-        if save is not None:
-            save.close()
-        port.close()
+    writer = render.EntryWriter("jsonl" if settings.json else "text", flush=True)
+
+    def listening() -> None:
+        render.note(f"listening on {url} at {settings.baud} bps (never transmitting); Ctrl-C to stop")
+
+    report = sniffing.listen(url, settings.baud, writer.write, namer, selected, units, summary, save_path, max_length, duration,
+                             on_listening=None if settings.quiet else listening)
+    writer.close()
+    if summary:
+        (render.emit_json_line if settings.json else render.capture_summary)(report.summary)
+    saved = f"; saved to {save_path}" if save_path else ""
+    if report.dropped:
+        render.note(f"warning: decoding fell behind the bus: {report.dropped} of the bytes heard were not decoded"
+                    f"{' (they are in ' + save_path + ')' if save_path else ''}; use --summary or filters, or --save and decode later")
+    if report.lost is not None:
+        raise PortError(f"port {url} failed while listening: {report.lost}; is the adapter still plugged in? "
+                        f"{report.bytes_in} bytes heard in {report.elapsed_s:.1f} s{saved}")
+    if not settings.quiet:
+        render.note(f"{report.bytes_in} bytes heard in {report.elapsed_s:.1f} s{saved}")

@@ -76,7 +76,7 @@ class AppContext:
         if not from_environment:
             return DEFAULT_BAUD
         from dxlcli.errors import InputError
-        from dxlcli.ops.targets import parse_baud
+        from dxlcli.protocol.rates import parse_baud
 
         try:
             return parse_baud(from_environment)
@@ -143,24 +143,16 @@ class AppContext:
     def _show_traffic(self, direction: str, data: bytes) -> None:
         """--verbose: every frame sent (>) and received (<), each packet once it is whole."""
         if self._traffic is None:
-            from dxlcli.ops.frames import TrafficDecoder
+            from dxlcli.ops.traffic import TrafficLog
 
-            self._traffic = TrafficDecoder()
-        if direction == "tx":
-            self._show("<", self._traffic.flush())
-            self._show(">", self._traffic.sent(data))
-        else:
-            self._show("<", self._traffic.received(data))
-
-    @staticmethod
-    def _show(arrow: str, entries: Any) -> None:
-        for entry in entries:
-            meaning = entry.get("summary") or entry.get("reason")
-            click.echo(f"{arrow} {entry['raw']} :: {meaning}", err=True)
+            self._traffic = TrafficLog()
+        for line in self._traffic.sent(data) if direction == "tx" else self._traffic.received(data):
+            click.echo(line, err=True)
 
     def close(self) -> None:
         if self._traffic is not None:
-            self._show("<", self._traffic.flush())
+            for line in self._traffic.finish():
+                click.echo(line, err=True)
         if self._bus is not None:
             self._bus.close()
             self._bus = None

@@ -97,7 +97,7 @@ class BaudRate(click.ParamType):
         if isinstance(value, int):
             return value
         from dxlcli.errors import InputError
-        from dxlcli.ops.targets import parse_baud
+        from dxlcli.protocol.rates import parse_baud
 
         try:
             return parse_baud(value)

@@ -1,5 +1,6 @@
-/* Compact JSON for decoded entries: part of the optional _dxlcli_speedups
- * module (dxlcli.ops.entry_json uses it when it was built).
+/* Compact JSON for decoded entries: the optional top-level module
+ * _dxlcli_entry_json (dxlcli.ops.entry_json uses it when it was built from
+ * these very sources: setup.py bakes their hash in as SOURCE_HASH).
  *
  * compact_json(value, fallback, quote) returns the text that
  * json.dumps(value, separators=(",", ":")) returns, four to five times
@@ -21,6 +22,10 @@
 #include <string.h>
 
 #define MAX_DEPTH 32
+
+#ifndef SOURCE_HASH
+#define SOURCE_HASH "unknown" /* built without setup.py: never trusted */
+#endif
 
 typedef struct {
     char *data;
@@ -227,7 +232,7 @@ put_value(Writer *w, PyObject *value, int depth)
     return put_fallback(w, value);
 }
 
-PyObject *
+static PyObject *
 compact_json(PyObject *module, PyObject *args)
 {
     (void)module;
@@ -249,4 +254,29 @@ compact_json(PyObject *module, PyObject *args)
     }
     PyMem_Free(w.data);
     return result;
+}
+
+static PyMethodDef methods[] = {
+    {"compact_json", compact_json, METH_VARARGS,
+     "compact_json(value, fallback, quote) -> str\n\n"
+     "json.dumps(value, separators=(',', ':')), faster; fallback and quote are json's encoder and string quoting."},
+    {NULL, NULL, 0, NULL},
+};
+
+static struct PyModuleDef module_def = {
+    PyModuleDef_HEAD_INIT, "_dxlcli_entry_json", "Optional C speed-up of dxlcli: the entry JSON writer.", -1, methods,
+    NULL, NULL, NULL, NULL,
+};
+
+PyMODINIT_FUNC
+PyInit__dxlcli_entry_json(void)
+{
+    PyObject *module = PyModule_Create(&module_def);
+    if (module == NULL)
+        return NULL;
+    if (PyModule_AddStringConstant(module, "SOURCE_HASH", SOURCE_HASH) < 0) {
+        Py_DECREF(module);
+        return NULL;
+    }
+    return module;
 }

@@ -16,10 +16,7 @@ from dxlcli.protocol import (
     hex_bytes,
 )
 
-Entry = Dict[str, Any]
-# (servo_id, address, length) -> item name, or None. A namer may also have
-# learn(servo_id, model_number) and describe(servo_id, address, length, raw, units).
-ItemNamer = Callable[[int, int, int], Optional[str]]
+from dxlcli.capture.decode import Entry  # one definition of a decoded entry
 
 
 # ---------------------------------------------------------------- encode

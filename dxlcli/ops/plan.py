@@ -26,7 +26,8 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple
 
 from dxlcli.errors import InputError
-from dxlcli.ops.targets import DYNAMIXEL_RATES, MAX_ID, parse_baud
+from dxlcli.ops.targets import DYNAMIXEL_RATES, MAX_ID
+from dxlcli.protocol.rates import parse_baud
 from dxlcli.yamlfile import Lines, line_of, load_with_lines, read_text
 from dxlcli.registry import ControlTable, Item, get_registry, parse_value
 

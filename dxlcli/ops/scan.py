@@ -30,10 +30,11 @@ import math
 from dataclasses import dataclass, field
 from typing import Callable, Dict, List, Optional, Sequence
 
-from dxlcli.bus import Bus, BroadcastResult, PingReply, wire_time
+from dxlcli.bus import Bus, BroadcastResult, PingReply
 from dxlcli.errors import CommunicationError
 from dxlcli.ops.records import ServoInfo
 from dxlcli.ops.session import Session
+from dxlcli.protocol.rates import wire_time
 from dxlcli.registry import get_registry
 
 PING_REPLY_BYTES = 14

@@ -62,10 +62,10 @@ def serve_bench(
 
     ``announce(device, servo_count)`` is called once the pty exists.
     """
-    from dxlcli.sim import pty, world
+    from dxlcli.sim import buses, pty, world
 
     silent_ids = parse_silent(silent)
-    bus = world.get_bus(path or "")
+    bus = buses.get_bus(path or "")
     faults = world.Faults(drop=drop, corrupt=corrupt, noise=noise, silent=silent_ids, rng=random.Random(seed))
     server = pty.PtyServer(bus, timing=timing, stagger=stagger, faults=faults, link=Path(link) if link else None,
                            tap=Path(tap) if tap else None)

@@ -10,7 +10,7 @@ from typing import List, Optional
 
 from dxlcli.errors import InputError
 from dxlcli.protocol.numbers import parse_whole
-from dxlcli.protocol.rates import parse_baud  # noqa: F401  (re-exported: plans, the CLI and library users take it from here)
+from dxlcli.protocol.rates import parse_baud
 
 # Every rate some DYNAMIXEL family's Baud Rate table offers.
 DYNAMIXEL_RATES = (9600, 57600, 115200, 1000000, 2000000, 3000000, 4000000, 4500000, 6000000, 10500000)

@@ -12,15 +12,15 @@
  * tests/protocol/test_speedups.py checks that the two paths give equal
  * events on random, damaged and hostile streams in random chunkings.
  *
- * The module also holds compact_json (../ops/_entry_json.c), the JSON writer
- * of dxlcli.ops.entry_json: one build, one switch (DXLCLI_PURE_PYTHON).
+ * SOURCE_HASH is baked in by setup.py (the hash of this file, see
+ * dxlcli.protocol.accel.source_hash): a build from other sources is not used.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
 
-#define API_VERSION 2
-
-PyObject *compact_json(PyObject *module, PyObject *args); /* ../ops/_entry_json.c */
+#ifndef SOURCE_HASH
+#define SOURCE_HASH "unknown" /* built without setup.py: never trusted */
+#endif
 
 static PyObject *frame_type, *instruction_type, *status_type, *unstuff_func;
 static PyObject *empty_args;
@@ -253,15 +253,12 @@ static PyMethodDef methods[] = {
      "Append a Frame for each clean packet from buffer[pos:] on; return where the run ends."},
     {"configure", configure, METH_VARARGS,
      "configure(Frame, InstructionPacket, StatusPacket, unstuff): the classes and function to build with."},
-    {"compact_json", compact_json, METH_VARARGS,
-     "compact_json(value, fallback, quote) -> str\n\n"
-     "json.dumps(value, separators=(',', ':')), faster; fallback and quote are json's encoder and string quoting."},
     {"crc16", crc16_py, METH_VARARGS, "crc16(data) -> int: the Protocol 2.0 CRC (for tests)."},
     {NULL, NULL, 0, NULL},
 };
 
 static struct PyModuleDef module_def = {
-    PyModuleDef_HEAD_INIT, "_dxlcli_speedups", "Optional C speed-ups of dxlcli: the stream parser and the entry JSON writer.", -1, methods,
+    PyModuleDef_HEAD_INIT, "_dxlcli_speedups", "Optional C speed-up of dxlcli: the stream parser.", -1, methods,
     NULL, NULL, NULL, NULL,
 };
 
@@ -284,7 +281,7 @@ PyInit__dxlcli_speedups(void)
     PyObject *module = PyModule_Create(&module_def);
     if (module == NULL)
         return NULL;
-    if (PyModule_AddIntConstant(module, "API_VERSION", API_VERSION) < 0) {
+    if (PyModule_AddStringConstant(module, "SOURCE_HASH", SOURCE_HASH) < 0) {
         Py_DECREF(module);
         return NULL;
     }

@@ -1,57 +1,75 @@
-"""The optional C speed-ups, when they were built: the stream parser's and the entry JSON writer's.
+"""The optional C speed-ups, when they were built and match these sources.
 
-``pip install`` compiles ``_dxlcli_speedups`` (from ``_speedups.c`` and
-``ops/_entry_json.c``) where a C compiler is present; without one, or with
-``DXLCLI_PURE_PYTHON=1`` set, the parser runs in pure Python and gives the
-same events, and entries are written by json. ``take_frames`` and
-``compact_json`` are None then. The module is top-level, not inside the
-package, so that a source checkout on ``sys.path`` (tests, ``python -m
-dxlcli``) still finds the installed build. Imports only the stdlib.
+``pip install`` compiles two top-level modules where a C compiler is
+present: ``_dxlcli_speedups`` (the stream parser's, from ``_speedups.c``
+here) and ``_dxlcli_entry_json`` (the entry JSON writer's, from
+``ops/_entry_json.c``, loaded by ``dxlcli.ops.entry_json``). Without one,
+or with ``DXLCLI_PURE_PYTHON=1`` set, the pure-Python paths run and give the
+same results. They are top-level, not inside the package, so that a source
+checkout on ``sys.path`` (tests, ``python -m dxlcli``) still finds the
+installed build.
+
+A build is trusted only when it carries the hash of the very C sources next
+to this code (``setup.py`` bakes ``SOURCE_HASH`` in, computed by
+``source_hash`` below): an old build beside edited sources is not used, and
+``why_not`` says to reinstall. Imports only the stdlib.
 """
 
 from __future__ import annotations
 
+import hashlib
+import importlib
 import os
+from pathlib import Path
 from types import ModuleType
-from typing import Callable, Optional
+from typing import Callable, Optional, Sequence, Tuple
 
-API_VERSION = 2  # must match _speedups.c: an older build is ignored, not trusted
 PURE_ENV = "DXLCLI_PURE_PYTHON"
+PARSER_MODULE = "_dxlcli_speedups"
+PARSER_SOURCES = (Path(__file__).with_name("_speedups.c"),)
 
 take_frames: Optional[Callable[..., int]] = None
-compact_json: Optional[Callable[[object, Callable, Callable], str]] = None
 why_not: str = ""
 
 
-def _module() -> Optional[ModuleType]:
-    """The built module when it may be used, else None (``why_not`` says why)."""
-    global why_not
+def source_hash(sources: Sequence[Path]) -> str:
+    """SHA-256 over each source's file name and bytes, in order (setup.py bakes the same in)."""
+    digest = hashlib.sha256()
+    for path in sources:
+        digest.update(Path(path).name.encode() + b"\0")
+        digest.update(Path(path).read_bytes())
+        digest.update(b"\0")
+    return digest.hexdigest()
+
+
+def built(module_name: str, sources: Sequence[Path]) -> Tuple[Optional[ModuleType], str]:
+    """The built module when it may be used, else None and the reason why not."""
     if os.environ.get(PURE_ENV, "") not in ("", "0"):
-        why_not = f"disabled by {PURE_ENV}"
-        return None
+        return None, f"disabled by {PURE_ENV}"
     try:
-        import _dxlcli_speedups as speedups
+        module = importlib.import_module(module_name)
     except ImportError:
-        why_not = "not built: no C compiler at install time"
-        return None
-    if getattr(speedups, "API_VERSION", None) != API_VERSION:
-        why_not = f"built for another dxlcli (API {getattr(speedups, 'API_VERSION', '?')}, need {API_VERSION}): reinstall"
-        return None
-    return speedups
+        return None, "not built: no C compiler at install time"
+    try:
+        expected = source_hash(sources)
+    except OSError:
+        return None, "its C sources are not installed beside dxlcli, so the build cannot be checked: reinstall"
+    if getattr(module, "SOURCE_HASH", None) != expected:
+        return None, f"stale build ({module.__name__} was built from other C sources): reinstall dxlcli"
+    return module, ""
 
 
 def load(frame: type, instruction: type, status: type, unstuff: Callable[[bytes], bytes]) -> None:
     """Called once by ``parser``, with the classes the events are built from."""
-    global take_frames, compact_json
-    take_frames = compact_json = None
-    speedups = _module()
+    global take_frames, why_not
+    take_frames = None
+    speedups, why_not = built(PARSER_MODULE, PARSER_SOURCES)
     if speedups is None:
         return
     speedups.configure(frame, instruction, status, unstuff)
     take_frames = speedups.take_frames
-    compact_json = speedups.compact_json
 
 
 def status() -> str:
-    """One line for ``dxl doctor`` and the docs: whether the C speed-ups are in use."""
+    """One line for ``dxl doctor`` and the docs: whether the parser's C speed-up is in use."""
     return "C speed-up in use" if take_frames is not None else f"pure Python ({why_not})"

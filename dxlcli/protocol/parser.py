@@ -21,6 +21,10 @@ checks and the CRC are inlined, the CRC of a header prefix is cached, and the
 events are built without the frozen dataclasses' ``__init__`` (same objects,
 equal and hashable as before). The buffer is ``bytes``, so each packet's raw
 bytes and params are one slice each.
+
+``clean_status`` is the parser's shortcut for one reply read whole (the Bus's
+unicast exchanges): the status packet the parser would give, or None when the
+parser is needed. It shares the parser's cache of header-prefix CRCs.
 """
 
 from __future__ import annotations
@@ -31,14 +35,15 @@ from typing import Dict, List, Optional, Union
 
 from dxlcli.protocol import accel
 from dxlcli.protocol import crc as _crc
-from dxlcli.protocol.crc import _TABLE, crc16_at, wide_table
+from dxlcli.protocol.crc import _TABLE, crc16, crc16_at, wide_table
 from dxlcli.protocol.instructions import BROADCAST_ID, Instruction
 from dxlcli.protocol.packets import InstructionPacket, Packet, StatusPacket
 from dxlcli.protocol.stuffing import STUFFED, unstuff
 
 HEADER3 = b"\xff\xff\xfd"
 _new = object.__new__
-_PREFIX_CRC: Dict[int, int] = {}  # (ID, LEN, INST) -> CRC of FF FF FD 00 ID LEN LEN INST
+# (ID, LEN, INST; ERR for a status) -> CRC of FF FF FD 00 ID LEN LEN INST (ERR): for the parser and clean_status
+_PREFIX_CRC: Dict[int, int] = {}
 _PREFIX_CACHE_SIZE = 1 << 16
 _HEAD = struct.Struct("<BBHB").unpack_from  # reserved, ID, LEN, INST after FF FF FD
 _MAX_UNROLLED = 64  # CRC spans up to this many bytes go through a cached word unpacker
@@ -207,9 +212,7 @@ class StreamParser:
                 key = (servo_id << 32) | (length << 16) | instruction
             crc = prefixes.get(key)
             if crc is None:
-                if len(prefixes) >= _PREFIX_CACHE_SIZE:
-                    prefixes.clear()
-                crc = prefixes[key] = crc16_at(buf, idx, i)
+                crc = _prefix_crc(buf, idx, key, i)
             span = stop - i
             if span & 1:
                 crc = ((crc << 8) & 0xFFFF) ^ table[(crc >> 8) ^ buf[i]]
@@ -350,6 +353,65 @@ class StreamParser:
             )
         )
         return cut
+
+
+def _prefix_crc(buf: bytes, idx: int, key: int, stop: int) -> int:
+    """The CRC of ``buf[idx:stop]``, a header prefix that ``key`` names, from the cache (bounded)."""
+    crc = _PREFIX_CRC.get(key)
+    if crc is None:
+        if len(_PREFIX_CRC) >= _PREFIX_CACHE_SIZE:
+            _PREFIX_CRC.clear()
+        crc = _PREFIX_CRC[key] = crc16_at(buf, idx, stop)
+    return crc
+
+
+def clean_status(raw: bytes, servo_id: int, data_length: int, max_length: int = DEFAULT_MAX_LENGTH) -> Optional[StatusPacket]:
+    """The status packet from ``servo_id`` that ``raw`` starts with, decoded without a StreamParser.
+
+    Returns the packet (equal, field for field, to the one in the parser's
+    Frame at offset 0) when ``raw`` starts with a status packet from
+    ``servo_id`` that passes its CRC, is stuffed correctly (every FF FF FD
+    inside it followed by its FD; from ID 0xFE, a fast reply, none at all) and
+    carries ``data_length`` bytes of data (or an error number: an error status
+    has none). Bytes after the packet are ignored, as a caller that has its
+    reply ignores them. Returns None for anything else (another ID or
+    instruction, a bad CRC or length, an unstuffed FF FF FD, the wrong size):
+    the caller hands the same bytes to the parser, so results never differ.
+    Never raises on bytes.
+    """
+    if type(raw) is not bytes:
+        raw = bytes(raw)  # the parser's packets hold bytes
+    if len(raw) < 11 or raw[7] != 0x55 or raw[4] != servo_id or raw[:4] != b"\xff\xff\xfd\x00":
+        return None
+    length = raw[5] | (raw[6] << 8)
+    stop = 5 + length  # where the CRC starts
+    if length < 4 or length > max_length or stop + 2 > len(raw) or servo_id == 0xFD or servo_id == 0xFF:
+        return None
+    error = raw[8]
+    # the same key as the parser's: one cache of FF FF FD 00 ID LEN LEN 55 ERR CRCs for both
+    key = (servo_id << 32) | (length << 16) | (error << 8) | 0x55
+    crc = _PREFIX_CRC.get(key)
+    if crc is None:
+        crc = _prefix_crc(raw, 0, key, 9)
+    if crc16(raw[9:stop], crc) != raw[stop] | (raw[stop + 1] << 8):
+        return None
+    if raw.find(HEADER3, 8, stop) < 0:
+        params = raw[9:stop]
+    else:
+        body = raw[7:stop]
+        # FF FF FD FD in the body is what makes the parser unstuff: with every FF FF FD
+        # stuffed, it finds one and removes the same FDs as here
+        if servo_id == BROADCAST_ID or body.count(HEADER3) != body.count(STUFFED):
+            return None
+        params = unstuff(body)[2:]
+    if not error & 0x7F and len(params) != data_length:
+        return None
+    packet = _new(StatusPacket)  # frozen dataclass: filled as the parser fills its own
+    fields = packet.__dict__
+    fields["servo_id"] = servo_id
+    fields["error"] = error
+    fields["params"] = params
+    return packet
 
 
 accel.load(Frame, InstructionPacket, StatusPacket, unstuff)

@@ -2,6 +2,8 @@
 
 Here rather than in ops so that the simulator's ``--servo ID:MODEL@BAUD``
 reads rates with the same rules as every other option (sim may not import ops).
+``wire_time`` is here for the same reason: the Bus's windows and the
+simulator's reply times come from one formula.
 """
 
 from __future__ import annotations
@@ -42,3 +44,8 @@ def parse_baud(text: str) -> int:
         shown = repr(text) if str(text).strip() == str(rate) else f"{text!r} ({rate} bps)"
         raise InputError(f"baud rate {shown} is not one a DYNAMIXEL uses; give {VALID_RATES_TEXT}")
     return rate
+
+
+def wire_time(n_bytes: int, baud: int) -> float:
+    """Seconds to move ``n_bytes`` at ``baud``: 10 bits a byte (start, 8 data, stop)."""
+    return n_bytes * 10.0 / baud

@@ -1,7 +1,7 @@
 """Who holds a bus file or a `dxl sim serve --link` name: locks between processes.
 
 A process that opens ``sim://FILE`` (or serves FILE) holds FILE's lock from
-its first open until it exits or ``world.forget_buses()`` drops the bus, so
+its first open until it exits or ``buses.forget_buses()`` drops the bus, so
 a second process waits ``DXL_SIM_LOCK_WAIT`` seconds (default 2) and is then
 refused, never left to overwrite the first one's changes with its own copy.
 A server holds the lock of each link it makes, so a second server cannot

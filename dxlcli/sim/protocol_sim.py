@@ -10,7 +10,7 @@ bus would deliver them (timing=wire: request and reply at 10 bits a byte,
 plus each servo's Return Delay Time). Only servos whose Baud Rate matches the
 port's rate hear anything. ``read()`` honours the port timeout and sleeps,
 never spins. Opening ``sim://FILE`` locks FILE for the rest of the process
-(see world.get_bus); another process holding it makes the open fail.
+(see buses.get_bus); another process holding it makes the open fail.
 """
 
 from __future__ import annotations
@@ -26,8 +26,10 @@ from urllib.parse import parse_qs, urlsplit
 from serial.serialutil import PortNotOpenError, SerialBase, SerialException, Timeout
 
 from dxlcli.errors import InputError, PortError
+from dxlcli.protocol.rates import wire_time
 from dxlcli.sim import world
 
+from dxlcli.sim import buses
 OPTIONS = ("timing", "stagger", "drop", "corrupt", "noise", "silent", "seed", "latency", "interrupt")
 URL_FORM = ("sim://[PATH][?timing=immediate|wire&stagger=back-to-back|slot|3ms&drop=P&corrupt=P&noise=P&silent=ID[,ID]&seed=N"
             "&latency=MS&interrupt=N[:TERM]]")
@@ -55,7 +57,7 @@ class Serial(SerialBase):
             rng=random.Random(options["seed"]),
         )
         try:
-            self.bus = world.get_bus(target)
+            self.bus = buses.get_bus(target)
         except (InputError, PortError) as error:  # PortError: another process holds the bus file
             raise SerialException(str(error)) from None
         self.bus.reset_parser()
@@ -166,12 +168,12 @@ class Serial(SerialBase):
         start = time.monotonic()
         replies = self.bus.transact(data, self._baudrate, self.faults, self.stagger)
         wire = self.timing == "wire"
-        request_end = start + (world.wire_time(len(data), self._baudrate) if wire else 0.0)
+        request_end = start + (wire_time(len(data), self._baudrate) if wire else 0.0)
         with self._lock:
             for offset, reply in replies:
                 due = start
                 if wire:
-                    due = request_end + offset + world.wire_time(len(reply), self._baudrate) + self.latency_s
+                    due = request_end + offset + wire_time(len(reply), self._baudrate) + self.latency_s
                 self._scheduled.append((due, reply))
             self._scheduled.sort(key=lambda pair: pair[0])
         if self.interrupt is not None:

@@ -3,7 +3,7 @@
 Any program that talks to a U2D2 by device path (ROBOTIS' dynamixel-sdk,
 a C++ tool, minicom) can open the pty's slave side. The server reads what
 the client writes from the master side, feeds it to the same SimBus that
-``sim://`` uses (``world.get_bus(target)``), and writes the replies back.
+``sim://`` uses (``buses.get_bus(target)``), and writes the replies back.
 
 The baud rate is the one the client set on its end of the terminal, read
 from the slave side at each request: the TCGETS2 ioctl (struct termios2,
@@ -56,7 +56,8 @@ from typing import Callable, Deque, List, Optional, Tuple
 from dxlcli.errors import InputError
 from dxlcli.protocol import builders, crc, encode
 from dxlcli.sim import locks
-from dxlcli.sim.world import Faults, SimBus, wire_time
+from dxlcli.protocol.rates import wire_time
+from dxlcli.sim.world import Faults, SimBus
 
 # Linux asm-generic: _IOR('T', 0x2A, struct termios2), sizeof(struct termios2) == 44
 TCGETS2 = 0x802C542A

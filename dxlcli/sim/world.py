@@ -4,7 +4,7 @@ Buses live in this module, keyed by target (like python-can's virtual
 ``channels``), so a port reopened at another baud rate finds the same servos.
 A bus file (YAML, read and built in busfile.py) gives the servos; EEPROM
 changes are written back to it. The process that loads a bus file holds its
-lock (locks.py) until it exits or ``forget_buses`` drops it, so another
+lock (locks.py) until it exits or ``buses.forget_buses`` drops it, so another
 process is refused rather than saving over its changes.
 ``transact`` takes the bytes a host wrote and returns the bytes the servos
 send back, each with its start time relative to the end of the request.
@@ -36,7 +36,7 @@ from dxlcli.protocol import (
 )
 from dxlcli.protocol.fast import encode_fast_reply
 from dxlcli.protocol.parser import BAD_CRC
-from dxlcli.sim import locks
+from dxlcli.protocol.rates import wire_time
 from dxlcli.sim.servo import CRC_ERROR, Response, SimServo
 
 DEFAULT_PROTOCOL1_DELAY_S = 0.0005  # 1.0 firmware's default Return Delay Time (250 x 2 us)
@@ -73,11 +73,6 @@ class Faults:
         if self.noise and self.rng.random() < self.noise:
             reply = bytes(self.rng.randrange(256) for _ in range(self.rng.randrange(1, 9))) + reply
         return reply
-
-
-def wire_time(n_bytes: int, baud: int) -> float:
-    """Seconds for ``n_bytes`` on the wire: 10 bits a byte (start, 8 data, stop)."""
-    return n_bytes * 10.0 / baud
 
 
 def collide(replies: Sequence[bytes]) -> bytes:
@@ -381,54 +376,3 @@ class SimBus:
             if os.path.exists(tmp):
                 os.unlink(tmp)
             raise
-
-
-# ---------------------------------------------------------------- building buses
-_BUSES: Dict[str, SimBus] = {}
-_BUSES_LOCK = threading.Lock()
-
-
-def get_bus(target: str) -> SimBus:
-    """The bus for a sim:// target ('' is the built-in bench), created on first use.
-
-    A bus file is locked before it is read and stays locked while its bus is
-    kept here: a port closed and reopened (set-baud, scan) never lets another
-    process in between.
-
-    Raises:
-        InputError: the bus file is missing or bad.
-        locks.LockHeld: another process holds the bus file (a PortError).
-    """
-    key = str(Path(target).expanduser().resolve()) if target else ""
-    with _BUSES_LOCK:
-        bus = _BUSES.get(key)
-        if bus is None:
-            from dxlcli.sim import busfile  # busfile builds SimBus objects: imported here, not at the top
-
-            if key:
-                locks.hold_bus_file(Path(key), target)
-                try:
-                    bus = busfile.load_bus_file(Path(key), name=target)
-                except BaseException:
-                    locks.release_bus_file(Path(key))
-                    raise
-            else:
-                bus = busfile.default_bus()
-            _BUSES[key] = bus
-        return bus
-
-
-def forget_buses() -> None:
-    """Drop every in-process bus and let go of their bus files (read again, and locked, on next use)."""
-    with _BUSES_LOCK:
-        _BUSES.clear()
-        locks.release_bus_files()
-
-
-def __getattr__(name: str) -> Any:
-    """The bus-file functions that lived here before busfile.py, for callers that still look here."""
-    from dxlcli.sim import busfile
-
-    if name in busfile.__all__:
-        return getattr(busfile, name)
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

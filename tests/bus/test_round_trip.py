@@ -14,7 +14,8 @@ import time
 
 import pytest
 
-from dxlcli.bus import Bus, RoundTrip, is_network_url, open_port, wire_time
+from dxlcli.bus import Bus, RoundTrip, is_network_url, open_port
+from dxlcli.protocol.rates import wire_time
 from dxlcli.bus.client import DEFAULT_RETURN_DELAY_S, MARGIN_S, ROUND_TRIP_CEILING_S, ROUND_TRIP_KEEP
 from dxlcli.bus.ports import NETWORK_ALLOWANCE_S, adapter_latency_s
 from dxlcli.bus.tcp import QuickAckSocket, quick_ack

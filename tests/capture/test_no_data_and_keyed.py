@@ -1,6 +1,6 @@
 """Decoded captures: read replies without data, and Clear / Control Table Backup options.
 
-The one-pass path for read replies (frame_decode._read_reply) must give the
+The one-pass path for read replies (capture.decode._read_reply) must give the
 same entries as the general one (decode_fields + _decorate + _summary) for
 the replies that carry no data too, whatever the namer.
 """
@@ -10,7 +10,7 @@ import io
 import pytest
 
 from dxlcli.capture import open_capture
-from dxlcli.ops.frames import decode_records
+from dxlcli.capture.decode import decode_records
 from dxlcli.ops.naming import stream_namer
 from dxlcli.protocol import InstructionPacket, builders as b, encode
 from tests import vectors as v
@@ -48,13 +48,13 @@ NAMERS = {"stream": lambda: stream_namer(None), "plain": lambda: plain_namer, "n
 
 @pytest.mark.parametrize("namer", NAMERS)
 def test_no_data_replies_one_pass_equals_general_path(monkeypatch, namer):
-    from dxlcli.ops import frame_decode
+    from dxlcli.capture import decode as capture_decode
 
     def decoded():
         return [e for _, e in decode_records(chunks(stream()), NAMERS[namer]())]
 
     fast = decoded()
-    monkeypatch.setattr(frame_decode, "_read_reply", lambda *args: None)
+    monkeypatch.setattr(capture_decode, "_read_reply", lambda *args: None)
     general = decoded()
     assert fast == general
     assert [list(e) for e in fast] == [list(e) for e in general]

@@ -7,10 +7,13 @@ import pytest
 
 from dxlcli.capture import iter_records, open_capture
 from dxlcli.errors import InputError
-from dxlcli.ops.capture_summary import CaptureSummary, EntryFilter, instruction_names, is_error
-from dxlcli.ops.frames import decode_records, record_entry
+from dxlcli.capture.decode import decode_records, record_entry
+from dxlcli.capture.filters import EntryFilter, is_error
+from dxlcli.capture.run import DecodeRun
+from dxlcli.capture.summary import CaptureSummary
 from dxlcli.ops.naming import stream_namer
 from dxlcli.protocol import InstructionPacket, StatusPacket, decode_fields
+from dxlcli.protocol.names import instruction_names
 from tests.capture import streams as s
 
 pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
@@ -161,7 +164,7 @@ def _odd_replies() -> bytes:
 
 @pytest.mark.parametrize("units", [False, True])
 def test_one_pass_read_replies_and_sync_writes_equal_the_general_path(monkeypatch, units):
-    from dxlcli.ops import frame_decode
+    from dxlcli.capture import decode as capture_decode
 
     data = _odd_replies() + DATA + _bench_stream(150_000)
 
@@ -169,8 +172,8 @@ def test_one_pass_read_replies_and_sync_writes_equal_the_general_path(monkeypatc
         return [e for _, e in decode_records(chunks(data), stream_namer(None), units=units)]
 
     fast = decoded()
-    monkeypatch.setattr(frame_decode, "_read_reply", lambda *args: None)
-    monkeypatch.setattr(frame_decode, "_sync_write", lambda *args: None)
+    monkeypatch.setattr(capture_decode, "_read_reply", lambda *args: None)
+    monkeypatch.setattr(capture_decode, "_sync_write", lambda *args: None)
     general = decoded()
     assert fast == general
     assert [list(e) for e in fast] == [list(e) for e in general]  # the same key order: the JSON is the same text
@@ -193,8 +196,6 @@ FILTERS = [
 
 @pytest.mark.parametrize("options", FILTERS, ids=lambda o: ",".join(f"{k}={v}" for k, v in o.items()))
 def test_records_decided_before_decoding_give_what_the_filter_gives_on_entries(monkeypatch, options):
-    from dxlcli.ops.capture_summary import DecodeRun
-
     data = _odd_replies() + DATA + _bench_stream(60_000)
 
     def run():

@@ -32,20 +32,22 @@ def test_catalogue_is_big_and_matches_the_case_list():
 
 
 @pytest.fixture(scope="module")
-def outcomes(tmp_path_factory):
-    """Every row run once, as the installed `dxl` in subprocesses, a few at a time."""
+def catalogue_folder(tmp_path_factory):
+    """The files the rows use (bus files, plans, a held bus file), once per test process."""
     folder = tmp_path_factory.mktemp("catalogue")
     old = os.getcwd()
     os.chdir(folder)
     try:
         make_errors_doc.prepare(folder)
-        yield make_errors_doc.run_cases([command for command, _, _ in ROWS])
     finally:
         os.chdir(old)
+    return folder
 
 
 @pytest.mark.parametrize("command,code,message", ROWS, ids=[r[0] for r in ROWS])
-def test_row(outcomes, command, code, message):
-    got_code, got_message, traceback = outcomes[command]
+def test_row(catalogue_folder, monkeypatch, command, code, message):
+    """Each row is its own test (so test workers share the rows out): the installed `dxl` in a subprocess."""
+    monkeypatch.chdir(catalogue_folder)
+    got_code, got_message, traceback = make_errors_doc.run_case(command)
     assert not traceback
     assert (got_code, got_message) == (code, message)

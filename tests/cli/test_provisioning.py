@@ -194,7 +194,7 @@ def test_new_flow_servos_plugged_in_one_after_another(tmp_path):
     from dxlcli.ops.provision import apply_new
     from dxlcli.ops.session import Session
     from dxlcli.registry import get_registry
-    from dxlcli.sim import world
+    from dxlcli.sim import buses
     from dxlcli.sim.servo import SimServo
 
     bus_file = tmp_path / "b.yaml"
@@ -208,7 +208,7 @@ def test_new_flow_servos_plugged_in_one_after_another(tmp_path):
         "new_servos:\n  assign: [11, 12, 13]\n"
     )
     session = Session(connect(f"sim://{bus_file}", 57600))
-    sim = world.get_bus(str(bus_file))
+    sim = buses.get_bus(str(bus_file))
     models = ["XM430-W350", "XL430-W250", "XM430-W350"]
 
     def plug_in(index, planned_id):

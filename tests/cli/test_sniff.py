@@ -18,10 +18,11 @@ import pytest
 import serial
 
 from dxlcli.capture import ListenOnly
-from dxlcli.ops import frames
+from dxlcli.capture.decode import record_entry
+from dxlcli.ops import sniff as sniffing
 from dxlcli.protocol import builders as b
 from dxlcli.protocol import encode
-from dxlcli.sim import world
+from dxlcli.sim import buses
 from tests.conftest import make_runner, stderr_of
 
 STEPS = [
@@ -64,7 +65,7 @@ def line():
 
 @pytest.fixture
 def sim_bus(bench):
-    return world.get_bus(str(bench))
+    return buses.get_bus(str(bench))
 
 
 class Spy:
@@ -96,11 +97,31 @@ class Spy:
         pass
 
 
-def sniff_cli(monkeypatch, line, *args):
+def heard_all(client, sniffer, timeout_s=10.0):
+    """A stop condition: the client has finished and the sniffer heard every byte it sent (or ``timeout_s`` passed)."""
+    deadline = time.monotonic() + timeout_s
+
+    def stop():
+        if time.monotonic() > deadline:
+            return True
+        return not client.is_alive() and sniffer.bytes_in >= sum(len(data) for data in client.sent)
+
+    return stop
+
+
+def sniff_cli(monkeypatch, line, *args, client=None):
+    """Run `dxl sniff` on ``line``; with ``client``, it stops once it heard all the client sent (not after a fixed time)."""
     from dxlcli.cli import cli
 
     spy = Spy(line)
-    monkeypatch.setattr(frames, "open_listen_port", lambda url, baud: ListenOnly(spy))
+    monkeypatch.setattr(sniffing, "open_listen_port", lambda url, baud: ListenOnly(spy))
+    if client is not None:
+        class UntilHeard(sniffing.Sniffer):
+            def records(self, stop=None):
+                done = heard_all(client, self)
+                return super().records(lambda: done() or (stop is not None and stop()))
+
+        monkeypatch.setattr(sniffing, "Sniffer", UntilHeard)
     result = make_runner().invoke(cli, ["--port", "loop://", "sniff", *args], catch_exceptions=False, prog_name="dxl")
     return result, spy
 
@@ -108,10 +129,10 @@ def sniff_cli(monkeypatch, line, *args):
 def test_sniffer_hears_both_directions_and_pairs_them(line, sim_bus):
     client = OtherClient(line, sim_bus)
     client.start()
-    sniffer = frames.Sniffer(line)
-    deadline = time.monotonic() + 0.9
-    records = list(sniffer.records(lambda: time.monotonic() > deadline)) + sniffer.finish()
-    entries = [frames.record_entry(r) for r in records]
+    sniffer = sniffing.Sniffer(line)
+    records = list(sniffer.records(heard_all(client, sniffer))) + sniffer.finish()
+    assert not client.is_alive()
+    entries = [record_entry(r) for r in records]
     assert b"".join(bytes.fromhex(e["raw"]) for e in entries) == b"".join(client.sent)
     kinds = [(e["kind"], e["id"]) for e in entries]
     assert kinds == [
@@ -130,7 +151,7 @@ def test_sniffer_hears_both_directions_and_pairs_them(line, sim_bus):
 
 
 def test_listen_port_cannot_write():
-    port = frames.open_listen_port("loop://", 57600)
+    port = sniffing.open_listen_port("loop://", 57600)
     try:
         assert isinstance(port, ListenOnly)
         with pytest.raises(RuntimeError, match="a sniffer never transmits"):
@@ -143,7 +164,8 @@ def test_sniff_command_json_summary_and_save(monkeypatch, line, sim_bus, tmp_pat
     saved = tmp_path / "bus.csv"
     client = OtherClient(line, sim_bus)
     client.start()
-    result, spy = sniff_cli(monkeypatch, line, "--baud", "57600", "--duration", "0.9", "--json", "--summary", "--save", str(saved), "--bus", str(bench))
+    result, spy = sniff_cli(monkeypatch, line, "--baud", "57600", "--duration", "30", "--json", "--summary", "--save", str(saved), "--bus", str(bench),
+                            client=client)
     assert result.exit_code == 0, stderr_of(result)
     assert spy.writes == 0
     *packets, summary = [json.loads(text) for text in result.stdout.splitlines()]
@@ -166,7 +188,7 @@ def test_sniff_command_json_summary_and_save(monkeypatch, line, sim_bus, tmp_pat
 def test_sniff_filters_and_text(monkeypatch, line, sim_bus):
     client = OtherClient(line, sim_bus)
     client.start()
-    result, _ = sniff_cli(monkeypatch, line, "--duration", "0.9", "--id", "9", "-q")
+    result, _ = sniff_cli(monkeypatch, line, "--duration", "30", "--id", "9", "-q", client=client)
     assert result.exit_code == 0
     lines = result.stdout.splitlines()
     assert lines[0].startswith("@") and lines[0].endswith(" instruction :: Ping ID 9")
@@ -209,7 +231,7 @@ def test_sniff_when_the_adapter_is_unplugged_decodes_what_it_heard_and_exits_4(m
     from dxlcli.protocol import StatusPacket, encode_status
 
     heard = [encode(b.ping(1)), encode_status(StatusPacket(1, 0, bytes([0xFC, 0x03, 0x30])))]  # a ping and its reply
-    monkeypatch.setattr(frames, "open_listen_port", lambda url, baud: ListenOnly(Unplugged(heard)))
+    monkeypatch.setattr(sniffing, "open_listen_port", lambda url, baud: ListenOnly(Unplugged(heard)))
     saved = tmp_path / "bus.csv"
     result = make_runner().invoke(cli, ["--port", "loop://", "sniff", "--json", "--summary", "--save", str(saved)], prog_name="dxl")
     assert result.exit_code == 4
@@ -228,7 +250,7 @@ def test_sniff_when_the_adapter_is_unplugged_decodes_what_it_heard_and_exits_4(m
 def test_sniff_says_when_decoding_fell_behind(monkeypatch, tmp_path):
     from dxlcli.cli import cli
 
-    class StalledDecoder(frames.Sniffer):
+    class StalledDecoder(sniffing.Sniffer):
         """A backlog of 100 bytes, and decoding that starts only once the port has been read dry."""
 
         def __init__(self, *args, **kwargs):
@@ -241,8 +263,8 @@ def test_sniff_says_when_decoding_fell_behind(monkeypatch, tmp_path):
             yield from self._decode(self.reader.chunks(stop=stop))
 
     heard = [encode(b.ping(1))] * 50
-    monkeypatch.setattr(frames, "open_listen_port", lambda url, baud: ListenOnly(Unplugged(heard)))
-    monkeypatch.setattr(frames, "Sniffer", StalledDecoder)
+    monkeypatch.setattr(sniffing, "open_listen_port", lambda url, baud: ListenOnly(Unplugged(heard)))
+    monkeypatch.setattr(sniffing, "Sniffer", StalledDecoder)
     saved = tmp_path / "bus.csv"
     result = make_runner().invoke(cli, ["--port", "loop://", "sniff", "--summary", "--save", str(saved)], prog_name="dxl")
     assert result.exit_code == 4  # the port fails after the 50 pings
@@ -258,10 +280,10 @@ def test_finish_keeps_what_it_decoded_when_the_port_failure_comes_while_draining
     from dxlcli.protocol import StatusPacket, encode_status
 
     heard = [encode(b.ping(1)), encode_status(StatusPacket(1, 0, bytes([0xFC, 0x03, 0x30])))]
-    sniffer = frames.Sniffer(Unplugged(heard))
+    sniffer = sniffing.Sniffer(Unplugged(heard))
     sniffer.reader.start()
     sniffer.reader._thread.join(5)  # read both chunks, then the failure; nothing decoded yet
     rest = sniffer.finish()
     assert [record.event.raw for record in rest] == heard
     assert rest[1].reply_to == rest[0].index
-    assert isinstance(sniffer.lost, frames.PortLost) and "returned no data" in str(sniffer.lost)
+    assert isinstance(sniffer.lost, sniffing.PortLost) and "returned no data" in str(sniffer.lost)

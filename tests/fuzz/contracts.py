@@ -292,8 +292,9 @@ def check_plan_file(path: Path) -> str:
 
 
 def check_bus_file(path: Path) -> str:
-    """``world.load_bus_file``: a SimBus of valid servos, or InputError naming the file."""
-    from dxlcli.sim.world import SimBus, load_bus_file
+    """``busfile.load_bus_file``: a SimBus of valid servos, or InputError naming the file."""
+    from dxlcli.sim.busfile import load_bus_file
+    from dxlcli.sim.world import SimBus
 
     try:
         bus = load_bus_file(path)
@@ -346,30 +347,30 @@ FIXED: Dict[str, Bug] = {
     "B1": Bug("dxlcli/ops/plan.py parse_plan", "a list or mapping in new_servos.assign raises TypeError (unhashable) instead of InputError",
               (("plan", _SERVO + "new_servos: {assign: [[1]]}\n"),),
               ("plan|TypeError@dxlcli/ops/plan.py:parse_plan",)),
-    "B2": Bug("dxlcli/ops/yamlfile.py load_with_lines", "a node that contains itself (a: &a [*a]) recurses in walk() until RecursionError",
+    "B2": Bug("dxlcli/yamlfile.py load_with_lines", "a node that contains itself (a: &a [*a]) recurses in walk() until RecursionError",
               (("plan", "a: &a [*a]\n"), ("dump", "dxlcli_dump: 1\nservos: &s [*s]\n")),
-              ("plan|RecursionError@dxlcli/ops/yamlfile.py:walk", "plan|RecursionError@dxlcli/ops/yamlfile.py:<listcomp>",
-               "dump|RecursionError@dxlcli/ops/yamlfile.py:walk", "dump|RecursionError@dxlcli/ops/yamlfile.py:<listcomp>")),
-    "B3": Bug("dxlcli/ops/yamlfile.py load_with_lines, dxlcli/sim/world.py load_bus_file",
+              ("plan|RecursionError@dxlcli/yamlfile.py:walk", "plan|RecursionError@dxlcli/yamlfile.py:<listcomp>",
+               "dump|RecursionError@dxlcli/yamlfile.py:walk", "dump|RecursionError@dxlcli/yamlfile.py:<listcomp>")),
+    "B3": Bug("dxlcli/yamlfile.py load_with_lines, dxlcli/sim/busfile.py load_bus_file",
               "deep nesting (1200 '[') makes PyYAML raise RecursionError (not a YAMLError) after ~1 s",
               (("plan", _DEEP), ("bus_file", _DEEP)),
-              ("plan|RecursionError@dxlcli/ops/yamlfile.py:load_with_lines", "plan|Hang@dxlcli/ops/yamlfile.py:load_with_lines",
-               "dump|RecursionError@dxlcli/ops/yamlfile.py:load_with_lines", "dump|Hang@dxlcli/ops/yamlfile.py:load_with_lines",
-               "bus_file|RecursionError@dxlcli/sim/world.py:load_bus_file", "bus_file|Hang@dxlcli/sim/world.py:load_bus_file")),
-    "B4": Bug("dxlcli/ops/yamlfile.py load_with_lines", "a !!set key (? !!set {a}) raises TypeError (unhashable), the check only refuses list and dict keys",
+              ("plan|RecursionError@dxlcli/yamlfile.py:load_with_lines", "plan|Hang@dxlcli/yamlfile.py:load_with_lines",
+               "dump|RecursionError@dxlcli/yamlfile.py:load_with_lines", "dump|Hang@dxlcli/yamlfile.py:load_with_lines",
+               "bus_file|RecursionError@dxlcli/sim/busfile.py:load_bus_file", "bus_file|Hang@dxlcli/sim/busfile.py:load_bus_file")),
+    "B4": Bug("dxlcli/yamlfile.py load_with_lines", "a !!set key (? !!set {a}) raises TypeError (unhashable), the check only refuses list and dict keys",
               (("plan", "? !!set {a}\n: 1\n"), ("dump", "? !!set {a}\n: 1\n")),
-              ("plan|TypeError@dxlcli/ops/yamlfile.py:walk", "dump|TypeError@dxlcli/ops/yamlfile.py:walk")),
-    "B5": Bug("dxlcli/ops/yamlfile.py walk, dxlcli/sim/world.py load_bus_file",
+              ("plan|TypeError@dxlcli/yamlfile.py:walk", "dump|TypeError@dxlcli/yamlfile.py:walk")),
+    "B5": Bug("dxlcli/yamlfile.py walk, dxlcli/sim/busfile.py load_bus_file",
               "an integer of more than 4300 digits makes PyYAML's int() raise ValueError (Python >= 3.11, 3.10.7, 3.9.14)",
               (("plan", "servos: " + "9" * 4400 + "\n"), ("dump", "servos: " + "9" * 4400 + "\n"), ("bus_file", "servos: " + "9" * 4400 + "\n")),
-              ("plan|ValueError@dxlcli/ops/yamlfile.py:walk", "dump|ValueError@dxlcli/ops/yamlfile.py:walk", "bus_file|ValueError@dxlcli/sim/world.py:load_bus_file")),
-    "B6": Bug("dxlcli/sim/world.py load_bus_file", "a bus file that is not UTF-8 raises UnicodeDecodeError (only OSError is caught)",
+              ("plan|ValueError@dxlcli/yamlfile.py:walk", "dump|ValueError@dxlcli/yamlfile.py:walk", "bus_file|ValueError@dxlcli/sim/busfile.py:load_bus_file")),
+    "B6": Bug("dxlcli/sim/busfile.py load_bus_file", "a bus file that is not UTF-8 raises UnicodeDecodeError (only OSError is caught)",
               (("bus_file", b"servos: []\n\xff"),),
-              ("bus_file|UnicodeDecodeError@dxlcli/sim/world.py:load_bus_file",)),
-    "B7": Bug("dxlcli/ops/yamlfile.py walk, dxlcli/sim/world.py load_bus_file",
+              ("bus_file|UnicodeDecodeError@dxlcli/sim/busfile.py:load_bus_file",)),
+    "B7": Bug("dxlcli/yamlfile.py walk, dxlcli/sim/busfile.py load_bus_file",
               "PyYAML's timestamp constructor raises AttributeError on an explicit !!timestamp it cannot match",
               (("plan", "servos: !!timestamp '2020\n  -01-01'\n"), ("dump", "servos: !!timestamp '2020\n  -01-01'\n"), ("bus_file", "servos: !!timestamp '2020\n  -01-01'\n")),
-              ("plan|AttributeError@dxlcli/ops/yamlfile.py:walk", "dump|AttributeError@dxlcli/ops/yamlfile.py:walk", "bus_file|AttributeError@dxlcli/sim/world.py:load_bus_file")),
+              ("plan|AttributeError@dxlcli/yamlfile.py:walk", "dump|AttributeError@dxlcli/yamlfile.py:walk", "bus_file|AttributeError@dxlcli/sim/busfile.py:load_bus_file")),
     "B8": Bug("dxlcli/sim/world.py build_servos, dxlcli/sim/servo.py _store", "baud, firmware or a value of .inf raises OverflowError (int(inf)); only ValueError/TypeError are caught",
               (("bus_file", "servos:\n  - {id: 1, model: XM430-W350, baud: .inf}\n"), ("bus_file", "servos:\n  - {id: 1, model: XM430-W350, values: {Goal Position: .inf}}\n")),
               ("bus_file|OverflowError@dxlcli/sim/world.py:build_servos", "bus_file|OverflowError@dxlcli/sim/servo.py:_store")),

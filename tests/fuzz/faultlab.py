@@ -31,8 +31,7 @@ from typing import Any, Callable, Dict, Iterator, List, Optional, Sequence, Tupl
 from dxlcli.errors import DxlError
 from dxlcli.ops.connect import connect
 from dxlcli.ops.session import Session
-from dxlcli.sim import world
-
+from dxlcli.sim import buses
 # (address, size) of XM430-W350 items that only the host changes: safe to give known values
 READ_ITEMS = [(116, 4), (112, 4), (108, 4), (84, 2), (80, 2), (65, 1), (9, 1), (48, 4)]
 THREE = """\
@@ -77,11 +76,11 @@ def bus_file(text: str) -> Iterator[Path]:
     with tempfile.TemporaryDirectory(prefix="dxl-faults-") as folder:
         path = Path(folder) / "bus.yaml"
         path.write_text(text)
-        world.forget_buses()
+        buses.forget_buses()
         try:
             yield path
         finally:
-            world.forget_buses()
+            buses.forget_buses()
 
 
 def fault_url(path: Path, seed: int, **knobs: Any) -> str:

@@ -113,6 +113,29 @@ def parser_input(rng: random.Random) -> Tuple[bytes, List[int], int]:
     return data, cuts, max_length
 
 
+def status_reply_input(rng: random.Random) -> Tuple[bytes, Optional[int], Optional[int], int]:
+    """(bytes, servo_id or None, data length or None, max_length) for ``helpers.check_status_paths``:
+    what a unicast read brings back. Mostly one status packet (clean, often stuffed; some from
+    ID 0xFE sent unstuffed), then now and then mutated, cut, followed by stray bytes, or
+    checked against another ID or data length than it carries."""
+    servo_id = rng.choice([rng.randrange(253), rng.randrange(253), BROADCAST_ID, 0, 252])
+    params = _bytes(rng, _length(rng, 4, 40))
+    for _ in range(rng.choice([0, 0, 1, 2])):  # FF FF FD inside: stuffed on the wire
+        at = rng.randrange(len(params) + 1)
+        params = params[:at] + rng.choice([b"\xff\xff\xfd", b"\xff\xff\xfd\xfd", b"\xff\xff"]) + params[at:]
+    error = rng.choice([0, 0, 0, 0x80, rng.randrange(1, 8), rng.randrange(256)])
+    stuffing = servo_id != BROADCAST_ID or rng.random() < 0.5
+    raw = encode_status(StatusPacket(servo_id, error, params), stuffing=stuffing)
+    if rng.random() < 0.4:
+        raw = mutate_bytes(rng, raw, rng.choice([1, 1, 2, 4]))
+    if rng.random() < 0.2:
+        raw += rng.choice([_bytes(rng, rng.randrange(1, 12)), rng.choice(SPRINKLES), encode_status(StatusPacket(servo_id, 0, b"\x00"))])
+    asked_id = None if rng.random() < 0.85 else rng.randrange(256)
+    data_length = None if rng.random() < 0.8 else rng.choice([0, len(params), len(params) + 1, max(0, len(params) - 1)])
+    max_length = rng.choice([DEFAULT_MAX_LENGTH, 4096, 4096, 64, 10, 4])
+    return raw, asked_id, data_length, max_length
+
+
 def fast_split_input(rng: random.Random) -> Tuple[bytes, Optional[List[int]]]:
     """(bytes, lengths or None) for ``check_fast_split``."""
     slots = [(rng.randrange(253), rng.randrange(256), _bytes(rng, rng.randrange(6))) for _ in range(rng.randrange(1, 6))]

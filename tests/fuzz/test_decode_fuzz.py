@@ -17,8 +17,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from dxlcli.capture import iter_records
+from dxlcli.capture.filters import EntryFilter
+from dxlcli.capture.run import DecodeRun
 from dxlcli.cli.render import frame_entry_lines
-from dxlcli.ops.capture_summary import DecodeRun, EntryFilter
 from dxlcli.ops.entry_json import entry_json
 from dxlcli.ops.naming import stream_namer
 from dxlcli.protocol import builders as b

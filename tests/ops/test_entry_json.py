@@ -18,13 +18,13 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 from dxlcli.capture import open_capture
+from dxlcli.ops import entry_json as writer_module
 from dxlcli.ops.entry_json import entry_json
-from dxlcli.ops.frames import decode_chunks
+from dxlcli.capture.decode import decode_chunks
 from dxlcli.ops.naming import stream_namer
-from dxlcli.protocol import accel
 from tests.capture.streams import control_loop, logic2_csv
 
-needs_writer = pytest.mark.skipif(accel.compact_json is None, reason=f"C speed-up not in use: {accel.why_not}")
+needs_writer = pytest.mark.skipif(writer_module.compact_json is None, reason=f"C speed-up not in use: {writer_module.why_not}")
 
 
 def reference(value) -> str:
@@ -33,10 +33,10 @@ def reference(value) -> str:
 
 @pytest.fixture(params=["c", "python"])
 def writer(request, monkeypatch):
-    if request.param == "c" and accel.compact_json is None:
-        pytest.skip(f"C speed-up not in use: {accel.why_not}")
+    if request.param == "c" and writer_module.compact_json is None:
+        pytest.skip(f"C speed-up not in use: {writer_module.why_not}")
     if request.param == "python":
-        monkeypatch.setattr(accel, "compact_json", None)
+        monkeypatch.setattr(writer_module, "compact_json", None)
     return request.param
 
 
@@ -91,13 +91,13 @@ values = st.recursive(
 @given(values)
 def test_any_value_is_written_as_json_writes_it(value):
     for path in ("c", "python"):
-        saved = accel.compact_json
+        saved = writer_module.compact_json
         if path == "python":
-            accel.compact_json = None
+            writer_module.compact_json = None
         try:
             assert entry_json(value) == reference(value), path
         finally:
-            accel.compact_json = saved
+            writer_module.compact_json = saved
 
 
 def test_nesting_deeper_than_the_writer_goes_is_left_to_json(writer):
@@ -119,5 +119,5 @@ def test_what_json_refuses_is_refused_the_same_way(writer):
 @needs_writer
 def test_the_writer_escapes_what_json_escapes():
     text = 'say "hi" \\ \x01 é \U0001f600'
-    assert accel.compact_json({"t": text}, reference, json.encoder.encode_basestring_ascii) == reference({"t": text})
-    assert math.isnan(json.loads(accel.compact_json(float("nan"), reference, json.encoder.encode_basestring_ascii)))
+    assert writer_module.compact_json({"t": text}, reference, json.encoder.encode_basestring_ascii) == reference({"t": text})
+    assert math.isnan(json.loads(writer_module.compact_json(float("nan"), reference, json.encoder.encode_basestring_ascii)))

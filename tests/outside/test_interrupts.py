@@ -12,7 +12,7 @@ from __future__ import annotations
 import json
 import signal
 import subprocess
-import time
+import threading
 
 import pytest
 
@@ -135,21 +135,32 @@ def _ignore_sigint():
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # as a job started with & from a script inherits it
 
 
-@pytest.mark.parametrize("argv,code", [
-    (["read", "1", "Present Position", "--watch", "--json"], 0),
-    (["sniff", "--json"], 0),
-    (["scan", "--thorough", "--baud", "all"], 130),
+def _first_line(stream, timeout: float = 30.0) -> bytes:
+    """The first line the process writes on ``stream`` (b"" if none came in time): proof it is under way."""
+    lines: list = []
+    reader = threading.Thread(target=lambda: lines.append(stream.readline()), daemon=True)
+    reader.start()
+    reader.join(timeout)
+    return lines[0] if lines else b""
+
+
+# what each prints once it is under way (a signal before that is an interrupted start, exit 130, not a stop)
+@pytest.mark.parametrize("argv,ready_on,code", [
+    (["read", "1", "Present Position", "--watch", "--json"], "stdout", 0),
+    (["sniff", "--json"], "stderr", 0),  # "listening on ... Ctrl-C to stop"
+    (["--verbose", "scan", "--thorough", "--baud", "all"], "stderr", 130),  # the first exchange logged
 ])
 @pytest.mark.parametrize("stop", [signal.SIGINT, signal.SIGTERM])
-def test_long_running_commands_stop_on_signals_even_with_sigint_ignored(argv, code, stop):
-    process = subprocess.Popen([DXL, "--port", "sim://"] + argv if argv[0] != "sniff" else [DXL] + argv + ["--port", "sim://"],
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=clean_env(), preexec_fn=_ignore_sigint)
+def test_long_running_commands_stop_on_signals_even_with_sigint_ignored(argv, ready_on, code, stop):
+    command = [DXL] + argv + ["--port", "sim://"] if argv[0] in ("sniff", "--verbose") else [DXL, "--port", "sim://"] + argv
+    process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=clean_env(), preexec_fn=_ignore_sigint)
     try:
-        time.sleep(1.0)
+        first = _first_line(process.stdout if ready_on == "stdout" else process.stderr)
+        assert first, f"{argv[0]} printed nothing on {ready_on}"
         process.send_signal(stop)
         _, err = process.communicate(timeout=20)
     finally:
         if process.poll() is None:
             process.kill()
-    assert process.returncode == code, err.decode()
+    assert process.returncode == code, (first + err).decode()
     assert b"Traceback" not in err

@@ -147,7 +147,10 @@ def test_c_crc_equals_python_crc(data):
 
 
 def test_pure_python_when_asked_by_environment():
-    code = "from dxlcli.protocol import accel; print(accel.take_frames is None, accel.compact_json is None, accel.status())"
+    code = (
+        "from dxlcli.protocol import accel, parser; from dxlcli.ops import entry_json;"
+        "print(accel.take_frames is None, entry_json.compact_json is None, accel.status())"
+    )
     env = dict(os.environ, **{accel.PURE_ENV: "1"})
     done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60, check=True)
     assert done.stdout.strip() == f"True True pure Python (disabled by {accel.PURE_ENV})"
@@ -158,36 +161,91 @@ def test_status_says_the_speed_up_is_in_use():
     assert accel.status() == "C speed-up in use"
 
 
-def test_a_build_for_another_api_is_not_trusted(monkeypatch):
-    class OldBuild:
-        API_VERSION = accel.API_VERSION + 1
+@pytest.mark.skipif(os.environ.get("DXLCLI_EXPECT_SPEEDUPS") != "1", reason="DXLCLI_EXPECT_SPEEDUPS=1 not set (.ci/run sets it where a C compiler is present)")
+def test_the_speed_ups_were_built_where_ci_expects_them():
+    """A compiler was present, so a build that failed or went stale must fail CI, not skip every C test."""
+    from dxlcli.ops import entry_json
 
-        @staticmethod
-        def configure(*_):
-            raise AssertionError("a mismatched build must not be configured")
+    assert accel.status() == "C speed-up in use"
+    assert entry_json.status() == "C speed-up in use"
 
-    monkeypatch.setitem(sys.modules, "_dxlcli_speedups", OldBuild)
+
+@pytest.mark.skipif(os.environ.get("DXLCLI_EXPECT_SPEEDUPS") != "1", reason="DXLCLI_EXPECT_SPEEDUPS=1 not set (.ci/run sets it where a C compiler is present)")
+def test_the_installed_package_uses_its_speed_ups(tmp_path):
+    """What the installed `dxl` imports (not this checkout): its C sources were installed beside it and match."""
+    code = (
+        "import dxlcli.protocol.parser; from dxlcli.protocol import accel; from dxlcli.ops import entry_json;"
+        "print(accel.status()); print(entry_json.status())"
+    )
+    env = {key: value for key, value in os.environ.items() if key not in ("PYTHONPATH", accel.PURE_ENV)}
+    done = subprocess.run([sys.executable, "-I", "-c", code], capture_output=True, text=True, env=env, cwd=tmp_path, timeout=60)
+    assert done.stdout.splitlines() == ["C speed-up in use", "C speed-up in use"], done.stderr
+
+
+def _reload_with(monkeypatch, module) -> None:
+    monkeypatch.setitem(sys.modules, accel.PARSER_MODULE, module)
     monkeypatch.delenv(accel.PURE_ENV, raising=False)
     monkeypatch.setattr(accel, "take_frames", accel.take_frames)
-    monkeypatch.setattr(accel, "compact_json", accel.compact_json)
     monkeypatch.setattr(accel, "why_not", accel.why_not)
     from dxlcli.protocol import parser
 
     accel.load(parser.Frame, InstructionPacket, StatusPacket, lambda data: data)
-    assert accel.take_frames is None and accel.compact_json is None
-    assert "reinstall" in accel.why_not
+
+
+class _Build:
+    """Stands in for a built module: configure() must only be called on a trusted one."""
+
+    def __init__(self, source_hash):
+        self.__name__ = accel.PARSER_MODULE
+        self.SOURCE_HASH = source_hash
+        self.configured = False
+        self.take_frames = lambda *args: 0
+
+    def configure(self, *_):
+        self.configured = True
+
+
+def test_a_build_of_these_sources_is_trusted(monkeypatch):
+    build = _Build(accel.source_hash(accel.PARSER_SOURCES))
+    _reload_with(monkeypatch, build)
+    assert build.configured and accel.take_frames is build.take_frames
+
+
+def test_a_build_from_other_sources_is_not_trusted(monkeypatch, tmp_path):
+    """The sources change after the build (an edit in a checkout): the hash no longer matches."""
+    build = _Build(accel.source_hash(accel.PARSER_SOURCES))
+    edited = tmp_path / accel.PARSER_SOURCES[0].name
+    edited.write_bytes(accel.PARSER_SOURCES[0].read_bytes() + b"/* one more line */\n")
+    monkeypatch.setattr(accel, "PARSER_SOURCES", (edited,))
+    _reload_with(monkeypatch, build)
+    assert not build.configured and accel.take_frames is None
+    assert accel.status() == f"pure Python (stale build ({accel.PARSER_MODULE} was built from other C sources): reinstall dxlcli)"
+
+
+def test_a_build_without_a_hash_is_not_trusted(monkeypatch):
+    build = _Build(None)
+    _reload_with(monkeypatch, build)
+    assert not build.configured and accel.take_frames is None and "stale build" in accel.why_not
+
+
+def test_the_hash_covers_names_and_bytes(tmp_path):
+    one, two = tmp_path / "a.c", tmp_path / "b.c"
+    one.write_bytes(b"int x;")
+    two.write_bytes(b"int x;")
+    assert accel.source_hash([one]) != accel.source_hash([two])
+    before = accel.source_hash([one])
+    one.write_bytes(b"int y;")
+    assert accel.source_hash([one]) != before
+
+
+@needs_speedups
+def test_the_installed_build_carries_the_hash_of_these_sources():
+    assert speedups.SOURCE_HASH == accel.source_hash(accel.PARSER_SOURCES)
 
 
 def test_no_build_means_pure_python(monkeypatch):
-    monkeypatch.setitem(sys.modules, "_dxlcli_speedups", None)  # import raises ImportError
-    monkeypatch.delenv(accel.PURE_ENV, raising=False)
-    monkeypatch.setattr(accel, "take_frames", accel.take_frames)
-    monkeypatch.setattr(accel, "compact_json", accel.compact_json)
-    monkeypatch.setattr(accel, "why_not", accel.why_not)
-    from dxlcli.protocol import parser
-
-    accel.load(parser.Frame, InstructionPacket, StatusPacket, lambda data: data)
-    assert accel.take_frames is None and accel.compact_json is None and accel.status().startswith("pure Python (not built: ")
+    _reload_with(monkeypatch, None)  # import raises ImportError
+    assert accel.take_frames is None and accel.status().startswith("pure Python (not built: ")
     assert importlib.import_module("dxlcli.protocol").parse_all(encode(b.ping(3)))[0].packet.servo_id == 3
 
 

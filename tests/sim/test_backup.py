@@ -11,8 +11,7 @@ X series addresses (XC330-T288, XM430-W350), copied from the registry.
 import pytest
 
 from dxlcli.protocol import InstructionPacket, StatusPacket, builders as b, encode, parse_all
-from dxlcli.sim import world
-
+from dxlcli.sim import buses, busfile, world
 ID, TEMPERATURE_LIMIT, STARTUP_CONFIGURATION = 7, 31, 60
 TORQUE, LED, PROFILE_VELOCITY, BACKUP_READY = 64, 65, 112, 147
 Y_ERROR_CODE = 153
@@ -22,13 +21,13 @@ STORE, RESTORE = 0x01, 0x02
 
 @pytest.fixture(autouse=True)
 def _fresh_world():
-    world.forget_buses()
+    buses.forget_buses()
     yield
-    world.forget_buses()
+    buses.forget_buses()
 
 
 def make_bus(*entries) -> world.SimBus:
-    servos, ram = world.build_servos(list(entries), "test bench")
+    servos, ram = busfile.build_servos(list(entries), "test bench")
     return world.SimBus(servos, None, ram)
 
 

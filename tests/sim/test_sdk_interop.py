@@ -205,11 +205,11 @@ def in_process(tmp_path):
     """A PtyServer on a thread (the same code `dxl sim serve` runs), for timing and rate checks."""
     import threading
 
-    from dxlcli.sim import world
+    from dxlcli.sim import busfile, world
     from dxlcli.sim.pty import PtyServer
 
     def start(servos, **kwargs):
-        servers.append(PtyServer(world.SimBus(world.build_servos(servos, "test")[0]), **kwargs))
+        servers.append(PtyServer(world.SimBus(busfile.build_servos(servos, "test")[0]), **kwargs))
         servers[-1].open()
         thread = threading.Thread(target=servers[-1].serve, daemon=True)
         thread.start()

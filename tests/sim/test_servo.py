@@ -12,7 +12,7 @@ import pytest
 from dxlcli.protocol import BadFrame, Frame, InstructionPacket, StatusPacket, builders as b, encode, parse_all
 from dxlcli.protocol.fast import split_fast_reply
 from dxlcli.registry import ControlTable, Item, get_registry
-from dxlcli.sim import world
+from dxlcli.sim import buses, busfile, world
 from dxlcli.sim.servo import SimServo
 
 # X series control table (XM430-W350 / XL430-W250)
@@ -29,9 +29,9 @@ ALERT = 0x80
 
 @pytest.fixture(autouse=True)
 def _fresh_world():
-    world.forget_buses()
+    buses.forget_buses()
     yield
-    world.forget_buses()
+    buses.forget_buses()
 
 
 class FakeClock:
@@ -46,7 +46,7 @@ class FakeClock:
 
 
 def make_bus(*entries, clock=None) -> world.SimBus:
-    servos, ram = world.build_servos(list(entries), "test bench")
+    servos, ram = busfile.build_servos(list(entries), "test bench")
     bus = world.SimBus(servos, None, ram)
     if clock is not None:
         bus.clock = clock
@@ -456,13 +456,15 @@ def test_goal_position_moves_present_position_over_time():
 def test_profile_velocity_sets_the_speed():
     travelled = {}
     for profile in (0, 20):  # 0: the sim's default top speed; 20 x 0.229 rpm is slower
-        world.forget_buses()
+        buses.forget_buses()
         clock = FakeClock()
         bus = make_bus(xm(1, Profile_Velocity=profile), clock=clock)
         write_ok(bus, 1, TORQUE, b"\x01")
         write_ok(bus, 1, GOAL_POSITION, u32(4000))
+        clock.advance(0.1)  # past the start, where the servo lags its trajectory (P-only following error)
+        started = read_value(bus, 1, PRESENT_POSITION, 4)
         clock.advance(0.1)
-        travelled[profile] = read_value(bus, 1, PRESENT_POSITION, 4) - 2048
+        travelled[profile] = read_value(bus, 1, PRESENT_POSITION, 4) - started
     assert 0 < travelled[20] < travelled[0]
     assert travelled[20] == pytest.approx(20 * 0.229 / 60 * 4096 * 0.1, abs=2)
 

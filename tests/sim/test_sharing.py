@@ -234,14 +234,14 @@ def test_a_lock_held_by_a_helper_gives_the_busy_message(busfile, monkeypatch):
 
 
 def test_a_process_keeps_its_lock_across_reopens_and_lets_go_when_the_bus_is_dropped(busfile):
-    from dxlcli.sim import locks, world
+    from dxlcli.sim import buses, locks
 
-    world.get_bus(str(busfile))
-    world.get_bus(str(busfile))  # a reopen: the same bus, the same lock
+    buses.get_bus(str(busfile))
+    buses.get_bus(str(busfile))  # a reopen: the same bus, the same lock
     other = locks.FileLock(locks.lock_path(busfile))
     assert not other.acquire(0)
     assert locks.read_record(locks.lock_path(busfile)) == {"bus": str(busfile.resolve()), "pid": os.getpid(), "role": "command"}
-    world.forget_buses()
+    buses.forget_buses()
     assert other.acquire(0)
     other.release()
 

@@ -12,7 +12,7 @@ import yaml
 
 import dxlcli.sim
 from dxlcli.protocol import Frame, builders as b, encode, parse_all
-from dxlcli.sim import protocol_sim, world
+from dxlcli.sim import buses, protocol_sim
 
 FORM = protocol_sim.URL_FORM
 
@@ -20,9 +20,9 @@ FORM = protocol_sim.URL_FORM
 @pytest.fixture(autouse=True)
 def _fresh_world():
     dxlcli.sim.register()
-    world.forget_buses()
+    buses.forget_buses()
     yield
-    world.forget_buses()
+    buses.forget_buses()
 
 
 def ping(port, servo_id):
@@ -132,7 +132,7 @@ def test_absolute_bus_file_target(tmp_path):
     assert str(path).startswith("/")
     port = serial.serial_for_url(f"sim://{path}?seed=1", baudrate=57600, timeout=0)
     assert ping(port, 9) == [9]
-    assert world.get_bus(str(path)) is port.bus
+    assert buses.get_bus(str(path)) is port.bus
 
 
 def test_missing_bus_file_says_how_to_make_one(tmp_path):

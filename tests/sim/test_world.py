@@ -1,4 +1,6 @@
-"""SimBus and the world: bus files, persistence, faults, wire timing, stagger models.
+"""SimBus and the world: buses by target, persistence, faults, wire timing, stagger models.
+
+Reading and building bus files is tests/sim/test_busfile.py.
 
 Wire timing is checked only from below: a reply must never be readable
 before a real bus could deliver it. Nothing here asserts an upper bound.
@@ -11,14 +13,11 @@ from pathlib import Path
 import pytest
 import serial
 import yaml
-from click.testing import CliRunner
 
 import dxlcli.sim
-from dxlcli.cli import cli
-from dxlcli.errors import InputError
 from dxlcli.protocol import BadFrame, Frame, builders as b, encode, parse_all
 from dxlcli.protocol.parser import BAD_CRC, GARBAGE
-from dxlcli.sim import world
+from dxlcli.sim import buses, busfile, world
 
 RETURN_DELAY, TEMPERATURE_LIMIT, LED, ID, BAUD = 9, 31, 65, 7, 8
 PRESENT_POSITION = 132
@@ -27,9 +26,9 @@ PRESENT_POSITION = 132
 @pytest.fixture(autouse=True)
 def _fresh_world():
     dxlcli.sim.register()
-    world.forget_buses()
+    buses.forget_buses()
     yield
-    world.forget_buses()
+    buses.forget_buses()
 
 
 def write_bus_file(path: Path, servos) -> Path:
@@ -77,22 +76,22 @@ def test_ports_on_one_target_share_one_bus(bench, monkeypatch):
     second = open_sim(str(bench))  # the same file, absolute: the same servos
     reply = frames(ask(second, b.read(1, LED, 1)))[0]
     assert reply.params == b"\x01"
-    assert world.get_bus("bench.yaml") is world.get_bus(str(bench))
+    assert buses.get_bus("bench.yaml") is buses.get_bus(str(bench))
 
 
 def test_forget_buses_reloads_from_the_file(bench):
-    bus = world.get_bus(str(bench))
+    bus = buses.get_bus(str(bench))
     offsets(bus, b.write(1, LED, b"\x01"))
-    world.forget_buses()
-    again = world.get_bus(str(bench))
+    buses.forget_buses()
+    again = buses.get_bus(str(bench))
     assert again is not bus
     assert again.servos[0].memory[LED] == 0
 
 
 def test_builtin_bench_is_the_default_bench():
-    bus = world.get_bus("")
+    bus = buses.get_bus("")
     got = [(s.servo_id, s.table.model, s.baud) for s in bus.servos]
-    assert got == [(e["id"], e["model"], e["baud"]) for e in world.DEFAULT_BENCH]
+    assert got == [(e["id"], e["model"], e["baud"]) for e in busfile.DEFAULT_BENCH]
 
 
 # ---------------------------------------------------------------- persistence
@@ -110,7 +109,7 @@ def test_eeprom_changes_are_written_to_the_bus_file_and_ram_is_not(bench):
     assert saved["servos"][0]["values"] == {"Temperature Limit": 70}
     assert saved["servos"][1]["id"] == 7 and saved["servos"][1]["baud"] == 1000000
 
-    world.forget_buses()  # as a second process would: read the file again
+    buses.forget_buses()  # as a second process would: read the file again
     again = open_sim(str(bench))
     assert frames(ask(again, b.read(1, TEMPERATURE_LIMIT, 1)))[0].params == b"\x46"
     assert frames(ask(again, b.read(1, LED, 1)))[0].params == b"\x00"
@@ -123,7 +122,7 @@ def test_ram_power_up_values_in_the_file_are_kept_on_save(tmp_path):
     path = write_bus_file(
         tmp_path / "b.yaml", [{"id": 1, "model": "XM430-W350", "values": {"Hardware Error Status": 4}}]
     )
-    bus = world.get_bus(str(path))
+    bus = buses.get_bus(str(path))
     offsets(bus, b.write(1, RETURN_DELAY, b"\x00"))
     saved = yaml.safe_load(path.read_text())
     assert saved["servos"][0]["values"] == {"Hardware Error Status": 4, "Return Delay Time": 0}
@@ -136,91 +135,9 @@ def test_builtin_bench_has_no_file_and_writes_none(tmp_path, monkeypatch):
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.parametrize(
-    "text, message",
-    [
-        (None, "does not exist; create one with 'dxl sim init"),
-        ("servos: [", "not valid YAML"),
-        ("- 1\n- 2\n", "expected a mapping with a 'servos' list"),
-        ("servos:\n- {id: 1, model: XM999}\n", "servos[0]: unknown model 'XM999'"),
-        ("servos:\n- {id: 300, model: XM430-W350}\n", "servos[0]: id 300 must be 0..252"),
-        ("servos:\n- {id: 1, model: XM430-W350, baud: 12345}\n", "cannot run at 12345 bps"),
-        ("servos:\n- {id: 1, model: XM430-W350, colour: red}\n", "unknown key(s) ['colour']"),
-        ("servos:\n- {id: 1, model: XM430-W350, values: {Goal Postion: 1}}\n", "did you mean 'Goal Position'"),
-    ],
-)
-def test_bad_bus_files_are_refused_naming_the_file(tmp_path, text, message):
-    path = tmp_path / "bad.yaml"
-    if text is not None:
-        path.write_text(text)
-    with pytest.raises(InputError) as caught:
-        world.load_bus_file(path)
-    assert message in str(caught.value)
-    assert str(path) in str(caught.value)
-
-
-# ---------------------------------------------------------------- dxl sim init
-def run_dxl(*args):
-    return CliRunner().invoke(cli, list(args), catch_exceptions=False)
-
-
-def test_sim_init_writes_the_builtin_bench(tmp_path):
-    path = tmp_path / "bench.yaml"
-    result = run_dxl("sim", "init", str(path))
-    assert result.exit_code == 0, result.output
-    doc = yaml.safe_load(path.read_text())
-    assert doc == {"servos": [{"id": e["id"], "model": e["model"], "baud": e["baud"]} for e in world.DEFAULT_BENCH]}
-    assert len(world.load_bus_file(path).servos) == 3
-
-
-def test_sim_init_with_servos(tmp_path):
-    path = tmp_path / "arm.yaml"
-    result = run_dxl("sim", "init", str(path), "--servo", "4:XL330-M288@1M", "--servo", "5:xm430w350")
-    assert result.exit_code == 0, result.output
-    doc = yaml.safe_load(path.read_text())
-    assert doc["servos"] == [
-        {"id": 4, "model": "XL330-M288", "baud": 1000000},
-        {"id": 5, "model": "XM430-W350", "baud": 57600},
-    ]
-
-
-def test_sim_init_refuses_to_overwrite_without_force(tmp_path):
-    path = tmp_path / "bench.yaml"
-    path.write_text("keep me")
-    result = run_dxl("sim", "init", str(path))
-    assert result.exit_code == 2
-    assert result.output.strip().splitlines() == [f"Error: {path} already exists; use --force to overwrite it"]
-    assert path.read_text() == "keep me"
-    assert run_dxl("sim", "init", str(path), "--force").exit_code == 0
-    assert "servos" in yaml.safe_load(path.read_text())
-
-
-@pytest.mark.parametrize(
-    "spec, message",
-    [
-        ("1", "bad --servo '1'; give --servo as ID:MODEL[@BAUD]"),
-        ("x:XM430-W350", "ID 'x' is not a number"),
-        ("1:XM999", "unknown model 'XM999'"),
-        ("1:XM430-W350@fast", "bad --servo '1:XM430-W350@fast': baud rate 'fast' is not a number; use e.g. 57600, 1M or 4.5M"),
-        ("1:XM430-W350@inf", "baud rate 'inf' is not a number"),
-        ("1:XM430-W350@0.5", "baud rate '0.5' is not a whole number of bps"),
-        ("1:XM430-W350@", "bad --servo '1:XM430-W350@'"),
-        ("1:XM430-W350@12345", "XM430-W350 cannot run at 12345 bps"),
-        ("999:XM430-W350", "id 999 must be 0..252"),
-    ],
-)
-def test_sim_init_bad_servo_is_one_line_exit_2(tmp_path, spec, message):
-    path = tmp_path / "bench.yaml"
-    result = run_dxl("sim", "init", str(path), "--servo", spec)
-    assert result.exit_code == 2
-    lines = result.output.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("Error: ") and message in lines[0], lines
-    assert not path.exists()
-
-
 # ---------------------------------------------------------------- faults
 def _bench_bus():
-    return world.default_bus()
+    return busfile.default_bus()
 
 
 def test_drop_one_loses_every_reply():
@@ -252,7 +169,7 @@ def test_silent_id_never_answers_and_the_others_do():
     assert [p.servo_id for p in frames(ask(port, b.ping(1)))] == [1]
     assert [p.servo_id for p in frames(ask(port, b.ping(0xFE)))] == [1]
     assert frames(ask(port, b.write(2, LED, b"\x01"))) == []
-    assert world.get_bus("").servos[1].memory[LED] == 1  # it still obeys: it only never speaks
+    assert buses.get_bus("").servos[1].memory[LED] == 1  # it still obeys: it only never speaks
 
 
 def test_silent_servo_cuts_a_fast_read_chain_and_good_slots_stay_valid():
@@ -334,7 +251,7 @@ def _ping_bus(delays, baud=57600):
         {"id": servo_id, "model": "XM430-W350", "baud": baud, "values": {"Return Delay Time": raw}}
         for servo_id, raw in delays.items()
     ]
-    servos, ram = world.build_servos(entries, "test")
+    servos, ram = busfile.build_servos(entries, "test")
     return world.SimBus(servos, None, ram)
 
 
@@ -386,7 +303,7 @@ def test_wire_timing_broadcast_ping_arrives_in_id_order_after_each_offset(tmp_pa
 def test_collision_never_passes_as_a_packet():
     # every pairing of IDs 0..30 with two models: the mix of two replies must never parse as a packet
     for servo_id in range(31):
-        servos, _ = world.build_servos(
+        servos, _ = busfile.build_servos(
             [{"id": servo_id, "model": "XM430-W350"}, {"id": servo_id, "model": "XL430-W250"}], "test"
         )
         bus = world.SimBus(servos)
@@ -395,7 +312,7 @@ def test_collision_never_passes_as_a_packet():
 
 
 def test_garbage_before_a_packet_is_skipped():
-    bus = world.default_bus()
+    bus = busfile.default_bus()
     garbage = bytes(range(256)) + b"\xff\xff\xfd\x00"
     assert bus.transact(garbage, 57600) == []
     (_, reply), = bus.transact(encode(b.ping(1)), 57600)  # the bytes before a packet do not stop it
@@ -403,7 +320,7 @@ def test_garbage_before_a_packet_is_skipped():
 
 
 def test_corrupted_status_packet_gets_no_crc_error_reply():
-    bus = world.default_bus()
+    bus = busfile.default_bus()
     status = bytearray(encode(b.status(1, 0, b"")))
     status[-1] ^= 0xFF
     assert bus.transact(bytes(status), 57600) == []
@@ -416,23 +333,23 @@ def test_eeprom_items_without_an_initial_value_persist_too(tmp_path):
     item = get_registry().model(model).item("Indirect Address 1")
     assert item.eeprom and item.initial is None  # the data has no out-of-the-box value for it
     path = write_bus_file(tmp_path / "p.yaml", [{"id": 1, "model": model}])
-    bus = world.get_bus(str(path))
+    bus = buses.get_bus(str(path))
     reply = parse_all(bus.transact(encode(b.write(1, item.address, struct.pack("<H", 600))), 57600)[0][1])
     assert reply[0].packet.error == 0
-    world.forget_buses()
-    again = world.get_bus(str(path))
+    buses.forget_buses()
+    again = buses.get_bus(str(path))
     assert again.servos[0].get(item) == 600
 
 
 def test_saving_keeps_the_bus_file_mode(bench):
     bench.chmod(0o640)
-    bus = world.get_bus(str(bench))
+    bus = buses.get_bus(str(bench))
     bus.transact(encode(b.write(1, TEMPERATURE_LIMIT, b"\x46")), 57600)
     assert "Temperature Limit: 70" in bench.read_text()
     assert bench.stat().st_mode & 0o777 == 0o640
     # no temporary file left; only the lock of the bus this process holds, gone once it is dropped
     assert sorted(p.name for p in bench.parent.iterdir()) == [".bench.yaml.lock", "bench.yaml"]
-    world.forget_buses()
+    buses.forget_buses()
     assert [p.name for p in bench.parent.iterdir()] == ["bench.yaml"]
 
 
@@ -444,8 +361,8 @@ def test_a_second_process_sees_eeprom_but_not_ram(bench):
     assert frames(ask(port, b.write(1, TEMPERATURE_LIMIT, b"\x46")))[0].error == 0
     assert frames(ask(port, b.write(1, LED, b"\x01")))[0].error == 0
     probe = (
-        "import sys; from pathlib import Path; from dxlcli.sim import world; "
-        "s = world.load_bus_file(Path(sys.argv[1])).servos[0]; print(s.memory[31], s.memory[65])"
+        "import sys; from pathlib import Path; from dxlcli.sim import busfile; "
+        "s = busfile.load_bus_file(Path(sys.argv[1])).servos[0]; print(s.memory[31], s.memory[65])"
     )
     done = subprocess.run([sys.executable, "-c", probe, str(bench)], capture_output=True, text=True, timeout=30)
     assert done.returncode == 0, done.stderr

@@ -1,0 +1,86 @@
+"""One decode run: records in, the selected entries out, counted for --summary.
+
+What `dxl frame decode` and `dxl sniff` do with a stream, wherever it comes
+from (a file, hex words, a live port). Imports capture only.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, Iterable, Optional
+
+from dxlcli.capture.decode import Entry, entry_is_clean, record_entry
+from dxlcli.capture.filters import EntryFilter
+from dxlcli.capture.pairing import Record
+from dxlcli.capture.summary import CaptureSummary
+
+
+class DecodeRun:
+    """Records in, selected entries out, counted: what `frame decode` and `sniff` do with a stream.
+
+    ``take(record)`` returns the record's entry when it is to be shown (None when
+    the filters drop it, or when ``show`` is off), and counts it when ``summary``.
+    Counting without showing or filtering never builds the entries: the fast path.
+    """
+
+    def __init__(
+        self,
+        namer: Any = None,
+        selected: Optional[EntryFilter] = None,
+        units: bool = False,
+        summary: bool = False,
+        capture_format: Optional[str] = None,
+        show: bool = True,
+    ) -> None:
+        self.namer = namer
+        self.selected = selected if selected is not None else EntryFilter()
+        self.units = units
+        self.show = show
+        self.totals = CaptureSummary(capture_format) if summary else None
+        self.seen = 0  # records taken
+        self.clean = True  # no shown packet failed its CRC or was malformed, no bytes skipped
+
+    @property
+    def counting_only(self) -> bool:
+        """Nothing to show or filter: records are only counted, no entry is built."""
+        return self.totals is not None and not self.show and not self.selected.active
+
+    def take(self, record: Record) -> Optional[Entry]:
+        self.seen += 1
+        totals = self.totals
+        if self.counting_only:
+            totals.add(record)
+            if self.clean and not totals.clean:
+                self.clean = False
+            return None
+        selected = self.selected
+        verdict = selected.decide(record) if selected.active else True
+        if verdict is False:
+            return None
+        entry = record_entry(record, self.namer, self.units)
+        if verdict is None and not selected(entry):
+            return None
+        if self.clean and not entry_is_clean(entry):
+            self.clean = False
+        if totals is not None:
+            totals.add(record)
+        return entry if self.show else None
+
+    def entries(self, records: Iterable[Record]) -> Iterable[Entry]:
+        """The entries to show, from ``records`` (consumed even when nothing is shown)."""
+        if self.counting_only:  # the records go to the counters in one loop
+            self.seen += self.totals.add_all(records)
+            self.clean = self.clean and self.totals.clean
+            return
+        take = self.take
+        for record in records:
+            entry = take(record)
+            if entry is not None:
+                yield entry
+
+    def summary(self) -> Optional[Dict[str, Any]]:
+        return self.totals.document() if self.totals is not None else None
+
+    def item_unknown(self) -> bool:
+        """True when --item was given but no model was ever known to look it up."""
+        selected = self.selected
+        return selected.item is not None and not selected.item_checked and not getattr(self.namer, "knows_any", False)

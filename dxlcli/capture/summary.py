@@ -1,0 +1,182 @@
+"""The --summary counters: the health of a captured bus, counted from records (capture.pairing).
+
+``CaptureSummary`` never needs the per-packet dicts: counts per instruction
+and per ID, CRC failures, status errors, skipped bytes by reason, retries,
+missing and unsolicited replies, and the reply latency per ID
+(min/median/max, kept as a histogram of whole microseconds, so memory stays
+flat on any capture). Imports protocol and capture.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from typing import Any, Dict, Iterable, Optional
+
+from dxlcli.capture.pairing import Record
+from dxlcli.protocol import Frame, StatusPacket, instruction_key
+from dxlcli.protocol.parser import BAD_CRC
+
+
+def _median(histogram: Counter) -> float:
+    """The median of the values counted in ``histogram`` (the mean of the middle two for an even count)."""
+    keys = sorted(histogram)
+    total = sum(histogram.values())
+
+    def at(position: int) -> int:
+        seen = 0
+        for value in keys:
+            seen += histogram[value]
+            if seen > position:
+                return value
+        return keys[-1]
+
+    if total % 2:
+        return float(at(total // 2))
+    return (at(total // 2 - 1) + at(total // 2)) / 2
+
+
+class CaptureSummary:
+    """Counters over records; ``document()`` is the --summary JSON.
+
+    ``add`` is on the hot path of ``--summary``: it only bumps counters keyed by
+    tuples; the totals per ID and instruction are added up in ``document()``.
+    """
+
+    def __init__(self, capture_format: Optional[str] = None) -> None:
+        self.format = capture_format
+        self.bytes = 0
+        self.first_time: Optional[float] = None
+        self.last_time: Optional[float] = None
+        self.clean = True
+        self._sent: Counter = Counter()  # (ID, instruction code) -> instructions
+        self._status: Counter = Counter()  # (ID, error byte, unsolicited) -> status packets
+        self._latency: Dict[int, Counter] = {}  # ID -> {whole microseconds: replies}
+        self._crc: Counter = Counter()  # ID -> packets that failed their CRC
+        self._skipped: Counter = Counter()  # kind -> runs
+        self.skipped_bytes = 0
+        self._retries: Counter = Counter()  # ID -> retries
+        self._missing: Counter = Counter()  # ID -> replies that never came
+
+    def add(self, record: Record) -> None:
+        self.add_all((record,))
+
+    def add_all(self, records: Iterable[Record]) -> int:
+        """Count ``records``; return how many. The hot loop of ``--summary``: the
+        common records (good packets, no timestamps) are counted inline."""
+        sent, status, latency = self._sent, self._status, self._latency
+        size = count = 0
+        try:
+            for record in records:
+                count += 1
+                event = record.event
+                size += len(event.raw)
+                if record.time is not None:
+                    self._time(record.time)
+                if event.__class__ is Frame:
+                    packet = event.packet
+                    if packet.__class__ is StatusPacket:
+                        key = (packet.servo_id, packet.error, record.unsolicited)
+                        status[key] = status.get(key, 0) + 1
+                        if record.latency_s is not None:
+                            histogram = latency.get(packet.servo_id)
+                            if histogram is None:
+                                histogram = latency[packet.servo_id] = Counter()
+                            histogram[int(round(record.latency_s * 1e6))] += 1
+                    else:
+                        key = (packet.servo_id, packet.instruction)
+                        sent[key] = sent.get(key, 0) + 1
+                        if record.retry_of is not None or record.missing:
+                            self._exchange(record, packet.servo_id)
+                else:
+                    self._not_a_packet(record, event)
+        finally:
+            self.bytes += size
+        return count
+
+    def _time(self, time: float) -> None:
+        if self.first_time is None:
+            self.first_time = time
+        self.last_time = time
+
+    def _not_a_packet(self, record: Record, event: Any) -> None:
+        self.clean = False
+        if event.kind == BAD_CRC:
+            self._crc[event.servo_id] += 1
+            if event.instruction != 0x55 and (record.retry_of is not None or record.missing):
+                self._exchange(record, event.servo_id)
+            return
+        self._skipped[event.kind] += 1
+        self.skipped_bytes += len(event.raw)
+
+    def _exchange(self, record: Record, servo_id: int) -> None:
+        if record.retry_of is not None:
+            self._retries[servo_id] += 1
+        for missing in record.missing or ():
+            self._missing[missing] += 1
+
+    def document(self) -> Dict[str, Any]:
+        ids = sorted({i for i, _ in self._sent} | {i for i, _, _ in self._status} | set(self._crc) | set(self._missing))
+        per_id: Dict[int, Dict[str, Any]] = {
+            i: {"instructions": 0, "statuses": 0, "by_instruction": Counter(), "crc_failures": self._crc.get(i, 0),
+                "status_errors": 0, "missing_replies": self._missing.get(i, 0), "retries": self._retries.get(i, 0),
+                "unsolicited_replies": 0, "latency_s": _latency(self._latency.get(i))}
+            for i in ids
+        }
+        by_instruction: Counter = Counter()
+        for (servo_id, code), count in self._sent.items():
+            key = instruction_key(code)
+            per = per_id[servo_id]
+            per["instructions"] += count
+            per["by_instruction"][key] += count
+            by_instruction[key] += count
+        status_errors = unsolicited = statuses = 0
+        for (servo_id, error, unasked), count in self._status.items():
+            per = per_id[servo_id]
+            per["statuses"] += count
+            per["by_instruction"]["status"] += count
+            statuses += count
+            if error:
+                per["status_errors"] += count
+                status_errors += count
+            if unasked:
+                per["unsolicited_replies"] += count
+                unsolicited += count
+        if statuses:
+            by_instruction["status"] = statuses
+        for per in per_id.values():
+            per["by_instruction"] = dict(sorted(per["by_instruction"].items()))
+        instructions = sum(self._sent.values())
+        duration = None
+        if self.first_time is not None and self.last_time is not None:
+            duration = round(self.last_time - self.first_time, 9)
+        return {
+            "format": self.format,
+            "bytes": self.bytes,
+            "duration_s": duration,
+            "packets": instructions + statuses,
+            "instructions": instructions,
+            "statuses": statuses,
+            "crc_failures": sum(self._crc.values()),
+            "status_errors": status_errors,
+            "skipped": {
+                "runs": sum(self._skipped.values()),
+                "bytes": self.skipped_bytes,
+                "by_reason": dict(sorted(self._skipped.items())),
+            },
+            "retries": sum(self._retries.values()),
+            "missing_replies": sum(self._missing.values()),
+            "unsolicited_replies": unsolicited,
+            "by_instruction": dict(sorted(by_instruction.items())),
+            "by_id": {str(i): per_id[i] for i in ids},
+        }
+
+
+def _latency(histogram: Optional[Counter]) -> Optional[Dict[str, Any]]:
+    if not histogram:
+        return None
+    return {
+        "count": sum(histogram.values()),
+        "min": min(histogram) / 1e6,
+        "median": _median(histogram) / 1e6,
+        "max": max(histogram) / 1e6,
+    }
