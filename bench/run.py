@@ -35,6 +35,7 @@ SCRIPTS: List[Tuple[str, str, List[str], List[str]]] = [
     ("5", "bench_dump.py", [], ["--repeats", "2"]),
     ("6", "bench_sync_read.py", [], ["--repeats", "2", "--seconds", "0.5"]),
     ("7", "bench_startup.py", [], ["--repeats", "5"]),
+    ("9", "bench_watch.py", [], ["--repeats", "2", "--seconds", "0.5"]),
 ]
 DECODE = HERE / "bench_decode.py"
 DECODE_ARGS = ["--mb", "5", "--skip-memory"]

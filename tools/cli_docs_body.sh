@@ -235,6 +235,16 @@ garbled reply on a noisy line) is shown as failed (with `--json`:
 `"values": []` and its `"error"`) and the watch goes on; at the end the exit
 code is 3 and one line says how many samples failed. A first sample that
 fails, or the port failing, ends the watch at once.
+On a terminal the watch is a live table whose columns keep their width,
+with a line under it: `sample 12 at 14:03:07.250 (t 5.502 s) · Ctrl-C to
+stop` (the sample's number, when it came, and its time since the start).
+Ctrl-C ends it with exit 0 (3 if samples failed) and a note of how many
+samples were taken. `--csv FILE` also logs every sample to FILE:
+`time_s,id,item,value` (with `--units`, `value_in_unit` too), one row per
+ID and item, `time_s` taken from the bus exchange (when the reply arrived,
+from the first request), flushed after each sample; a lost sample has no
+rows. A FILE that cannot be written is one line and exit 74, before
+anything is read. The NDJSON of `--json` is unchanged.
 A servo whose status carries the Alert bit gets a warning naming its
 Hardware Error Status bits.
 EOF
@@ -242,6 +252,26 @@ run dxl read 1 '"Present Position"' present_temperature '"Baud Rate"' '"Operatin
 run dxl read 1,2 present_position --json
 run dxl read 1 Goal_Positon
 run dxl read 1 132:4 --watch 0.1 --count 2
+run dxl read 1,2 present_position --watch 0.05 --count 3 --units --csv watch.csv
+run cat watch.csv
+cat <<'EOF'
+## dxl plot ID[,ID...] ITEM... [--every SECONDS] [--units] [--count N] [--window SECONDS] [--csv FILE]
+A chart of items over time, one line per ID and item, x axis the time in
+seconds; each sample read as `read --watch` reads it (one Sync Read where
+the servos allow) every `--every` seconds (default 0.1), timed by when its
+reply arrived. On a terminal the chart is redrawn in place with the sample
+count and elapsed time in its title and `Ctrl-C to stop` under it; it is
+plain text (braille and block characters), so it works over SSH on a
+headless board with `TERM=xterm`. Off a terminal (a pipe, a file) one chart
+is printed at the end (after `--count N` samples, or Ctrl-C). `--units`
+plots values in their unit, `--window SECONDS` shows the last SECONDS only,
+`--csv FILE` logs as `read --watch --csv` does. A lost reply is a gap in
+the lines, and the plot goes on (exit 3 at the end). Ctrl-C ends it with
+exit 0 and a summary on stderr. It needs plotext, an optional extra
+(`pip install 'dxlcli[plot]'`); without it: `Error: dxl plot needs plotext:
+pip install 'dxlcli[plot]'` (exit 2, nothing is read).
+EOF
+run dxl plot 1,2 '"Present Position"' '"Goal Position"' --every 0.02 --count 20
 cat <<'EOF'
 ## dxl write ID[,ID...] ITEM VALUE [ITEM VALUE...]
 Values are raw (`2048`, `-100`, `0x800`) or in the item's unit (`90deg`,

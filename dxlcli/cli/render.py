@@ -327,71 +327,84 @@ def paged(emit: Any) -> None:
         emit()
 
 
-def watch(sample: Any, interval: float, units: bool, as_json: bool, count: Optional[int] = None) -> List[str]:
-    """Read again every ``interval`` seconds until Ctrl-C: a live table, or NDJSON lines.
+def watch(samples: Iterable[Any], units: bool, as_json: bool, log: Any = None) -> List[str]:
+    """Show ``samples`` (ops.sampling.Sample, one per period) until they end or Ctrl-C: a live table, or NDJSON lines.
 
-    After a first good sample, one that gets no usable reply
-    (CommunicationError: a lost or garbled reply on a noisy bus) is shown as
-    failed and the watch goes on; the messages of those samples are returned.
-    A first sample that fails, or any other error (the port gone, a bad
-    item), ends the watch.
+    A sample whose reply was lost (a lost or garbled reply on a noisy bus,
+    after a first good one) is shown as failed and the watch goes on; the
+    messages of those samples are returned. A first sample that fails, or any
+    other error (the port gone, a bad item), ends the watch (``samples``
+    raises it). ``log`` (ops.csvlog.CsvLog) gets every sample as it comes.
     """
     import time
 
-    from dxlcli.errors import CommunicationError
-
     failed: List[str] = []
     live = None
+    widths: Dict[str, int] = {}  # the widest cell seen per column: the table keeps its shape between frames
+    taken, last_time_s = 0, 0.0
     try:
         if not as_json and use_color():
             from rich.live import Live
 
             live = Live(auto_refresh=False)
             live.start()
-        taken = 0
         last: Any = None
-        while count is None or taken < count:
-            taken += 1
-            started = time.monotonic()
-            try:
-                records, problem, problem_code = sample(), None, 0
-            except CommunicationError as error:
-                if taken == 1:
-                    raise  # nothing ever answered: a wrong ID or rate, not a noisy line
-                records, problem, problem_code = None, str(error), error.exit_code
-                failed.append(problem)
+        for sample in samples:
+            taken, last_time_s = sample.number, sample.time_s
+            if sample.lost:
+                failed.append(sample.problem)
+            if log is not None:
+                log.write(sample)
             if as_json:
-                line: Dict[str, Any] = {"time": round(time.time(), 3), "values": records if records is not None else []}
-                if problem is not None:  # an error record, as everywhere (docs/json.md)
-                    line["error"] = {"message": problem, "exit_code": problem_code}
+                line: Dict[str, Any] = {"time": round(time.time(), 3), "values": sample.records if not sample.lost else []}
+                if sample.lost:  # an error record, as everywhere (docs/json.md)
+                    line["error"] = {"message": sample.problem, "exit_code": sample.problem_code}
                 emit_json_line(line)
             elif live is not None:
-                last = records if records is not None else last
-                live.update(_rich_values(last or [], units, problem), refresh=True)
-            elif problem is not None:
-                click.echo(f"sample failed: {problem}")
+                last = sample.records if not sample.lost else last
+                live.update(_rich_values(last or [], units, sample.problem, caption=watch_caption(sample), widths=widths), refresh=True)
+            elif sample.lost:
+                click.echo(f"sample failed: {sample.problem}")
             else:
-                click.echo("  ".join(f"ID {r['id']} {r['item']}={r['value']}" for r in records))
-            if count is None or taken < count:
-                time.sleep(max(0.0, interval - (time.monotonic() - started)))
-    except KeyboardInterrupt:
-        pass
+                click.echo("  ".join(f"ID {r['id']} {r['item']}={r['value']}" for r in sample.records))
+    except KeyboardInterrupt:  # Ctrl-C is how a watch ends: say how far it got, exit as the samples decide
+        if live is not None:
+            live.stop()
+            live = None
+        note(f"stopped after {taken} sample(s) in {last_time_s:.1f} s" + (f"; {log.rows} row(s) in {log.path}" if log is not None else ""))
     finally:
         if live is not None:
             live.stop()
     return failed
 
 
-def _rich_values(records: Sequence[Dict[str, Any]], units: bool, problem: Optional[str] = None) -> Any:
-    from rich.table import Table
+def watch_caption(sample: Any) -> str:
+    """'sample 12 at 14:03:07.250 (t 5.502 s) · Ctrl-C to stop': when the reply came, local time and since the start."""
+    import datetime
 
-    # a failed sample keeps the last values on screen, with why this one failed under them
-    grid = Table(header_style="bold", caption=f"last sample failed: {problem}" if problem else None, caption_style="red")
-    for column in ["ID", "Item", "Value"] + (["In units"] if units else []):
-        grid.add_column(column)
-    for r in records:
-        grid.add_row(str(r["id"]), r["item"], *_value_text(r, units)[: 2 if units else 1])
-    return grid
+    now = datetime.datetime.now().strftime("%H:%M:%S.%f")[:-3]
+    return f"sample {sample.number} at {now} (t {sample.time_s:.3f} s) · Ctrl-C to stop"
+
+
+def _rich_values(records: Sequence[Dict[str, Any]], units: bool, problem: Optional[str] = None, *, caption: Optional[str] = None,
+                 widths: Optional[Dict[str, int]] = None) -> Any:
+    from rich.console import Group
+    from rich.table import Table
+    from rich.text import Text
+
+    # a failed sample keeps the last values on screen, with why this one failed under them; the lines go
+    # under the table rather than in its caption, which would wrap to the table's width
+    lines = ([Text(f"last sample failed: {problem}", style="red")] if problem else []) + ([Text(caption)] if caption else [])
+    grid = Table(header_style="bold")
+    columns = ["ID", "Item", "Value"] + (["In units"] if units else [])
+    rows = [[str(r["id"]), r["item"], *_value_text(r, units)[: 2 if units else 1]] for r in records]
+    widths = widths if widths is not None else {}
+    for i, column in enumerate(columns):
+        widths[column] = max([widths.get(column, len(column))] + [len(row[i]) for row in rows])
+        grid.add_column(column, justify="left" if column == "Item" else "right", min_width=widths[column])
+    for row in rows:
+        grid.add_row(*row)
+    return Group(grid, *lines) if lines else grid
 
 
 def doctor_report(report: Dict[str, Any]) -> None:
