@@ -8,6 +8,13 @@ from typing import List, Optional
 
 import pytest
 from click.testing import CliRunner
+from hypothesis import settings
+
+from tests.examples import examples
+
+# tests that name no count: hypothesis's 100 in a thorough run, fewer by default (tests/examples.py)
+settings.register_profile("dxlcli", max_examples=examples(100))
+settings.load_profile("dxlcli")
 
 BENCH = """\
 servos:

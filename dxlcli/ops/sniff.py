@@ -176,10 +176,10 @@ def listen(
         sniffer = Sniffer(port, save, max_length=max_length)
         run = DecodeRun(namer, selected, units, summary, f"live, {url} at {baud} bps")
         deadline = None if duration is None else time.monotonic() + duration
-        if on_listening is not None:
-            on_listening()
         lost: Optional[PortLost] = None
         try:
+            if on_listening is not None:  # inside: a Ctrl-C as "listening" appears is a stop like any other
+                on_listening()
             for entry in run.entries(sniffer.records((lambda: time.monotonic() >= deadline) if deadline else None)):
                 write(entry)
         except KeyboardInterrupt:

@@ -3,6 +3,12 @@
 ``yaml.safe_load`` semantics only (the C loader when PyYAML has it: the same
 safe subset, faster). Errors name the file and the key. yaml is imported on
 first use, never at start-up.
+
+Each packaged YAML file has a parsed twin, ``NAME.parsed.json``: the same
+document as JSON (150 ms of YAML parsing becomes under 1 ms, on every
+command that builds a table). The YAML stays the truth: the twin carries
+the SHA-256 of the YAML text it came from and is used only while that
+matches (tools/make_registry_index.py writes both; a test keeps them in sync).
 """
 
 from __future__ import annotations
@@ -28,6 +34,55 @@ def _safe_load(text: str) -> Any:
 
     loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
     return yaml.load(text, Loader=loader)  # noqa: S506 - a SafeLoader, never the full one
+
+
+PARSED_SUFFIX = ".parsed.json"
+_PAIRS = "__pairs__"  # a mapping whose keys are not all strings (JSON keys are): kept as [key, value] pairs
+
+
+def parsed_twin(path: Path) -> Path:
+    """Where the parsed twin of a data file lives: ``x430.yaml`` -> ``x430.parsed.json``."""
+    return path.with_name(path.stem + PARSED_SUFFIX)
+
+
+def source_sha256(text: str) -> str:
+    import hashlib
+
+    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+
+
+def to_json_document(value: Any) -> Any:
+    """A parsed YAML document as JSON can hold it, losslessly (see ``from_json_document``)."""
+    if isinstance(value, dict):
+        if all(isinstance(key, str) for key in value):
+            return {key: to_json_document(item) for key, item in value.items()}
+        return {_PAIRS: [[key, to_json_document(item)] for key, item in value.items()]}
+    if isinstance(value, list):
+        return [to_json_document(item) for item in value]
+    return value
+
+
+def from_json_document(value: Any) -> Any:
+    if isinstance(value, dict):
+        if len(value) == 1 and _PAIRS in value:
+            return {key: from_json_document(item) for key, item in value[_PAIRS]}
+        return {key: from_json_document(item) for key, item in value.items()}
+    if isinstance(value, list):
+        return [from_json_document(item) for item in value]
+    return value
+
+
+def _parsed(path: Path, text: str) -> Any:
+    """The document of ``text`` from its twin when the twin was made from exactly this text, else None."""
+    import json
+
+    try:
+        twin = json.loads(parsed_twin(path).read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    if not isinstance(twin, dict) or twin.get("source_sha256") != source_sha256(text):
+        return None
+    return from_json_document(twin.get("document"))
 
 
 class _Checker:
@@ -177,10 +232,12 @@ def load_file(path: Path) -> List[ModelEntry]:
         raise check.fail("file", error.strerror or str(error)) from None
     except UnicodeDecodeError as error:
         raise check.fail("file", f"not UTF-8 text ({error.reason} at byte {error.start})") from None
-    try:
-        doc = _safe_load(text)
-    except Exception as error:  # yaml.YAMLError, kept lazy
-        raise check.fail(*_yaml_problem(error, text)) from None
+    doc = _parsed(path, text) if path.parent == MODELS_DIR else None
+    if doc is None:
+        try:
+            doc = _safe_load(text)
+        except Exception as error:  # yaml.YAMLError, kept lazy
+            raise check.fail(*_yaml_problem(error, text)) from None
     if not isinstance(doc, dict):
         raise check.fail("top level", "expected a mapping")
     family = check.require(doc, "family", str, "top level")

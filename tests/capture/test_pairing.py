@@ -10,6 +10,7 @@ from dxlcli.capture import RecordStream, TimeIndex, iter_records, open_capture
 from dxlcli.capture.pairing import HOLD_LIMIT
 from dxlcli.protocol import BadFrame, Frame, builders as b, encode
 from tests.capture import streams as s
+from tests.examples import examples
 
 pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
 
@@ -130,7 +131,7 @@ packets = st.one_of(
 )
 
 
-@settings(max_examples=150)
+@settings(max_examples=examples(150))
 @given(st.lists(st.one_of(packets, st.binary(max_size=8)), max_size=20), st.integers(1, 40))
 def test_any_traffic_every_byte_once_and_pairing_consistent(parts, chunk):
     data = b"".join(parts)

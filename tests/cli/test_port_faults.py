@@ -185,7 +185,9 @@ def test_port_vanishing_mid_apply_never_reports_a_half_written_servo_as_changed(
 
         report = validate_output("apply", out if isinstance(out, bytes) else out.encode())  # the contract holds on a port failure too
         failed = [s for s in report["servos"] if s["error"] is not None]
-        assert failed and all(s["error"]["exit_code"] == apply.returncode for s in failed), report
+        # the exit code is the first failure's; a servo that timed out before the port went (exit 3) may come first
+        assert failed and failed[0]["error"]["exit_code"] == apply.returncode, report
+        assert all(s["error"]["exit_code"] in (3, 4) for s in failed), report
         for servo in report["servos"]:
             if servo["status"] == "changed":
                 assert all(change["verified"] for change in servo["changes"]), servo

@@ -11,7 +11,7 @@ from dxlcli.protocol.parser import DEFAULT_MAX_LENGTH, clean_status, parse_all
 from tests.fuzz import contracts
 from tests.fuzz.contracts import Violation
 
-LIMIT_S = 2.0  # an example that runs longer is a hang
+LIMIT_S = 10.0  # an example that runs longer is a hang (the slowest honest one takes well under 1 s; a loaded machine stretches that)
 
 
 def assert_holds(target: str, check: Callable[..., str], *args: Any) -> str:

@@ -25,11 +25,12 @@ from dxlcli.ops.naming import stream_namer
 from dxlcli.protocol import builders as b
 from dxlcli.protocol import encode, encode_status
 from tests.fuzz import generators
+from tests.examples import examples
 
 pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
 
 SEEDS = st.integers(0, 2**32)
-FUZZ = settings(max_examples=250, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FUZZ = settings(max_examples=examples(250), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 NAMED = encode(b.ping(1)) + encode_status(b.ping_reply(1, 1020, 52)) + encode(b.ping(2)) + encode_status(b.ping_reply(2, 1060, 52))
 FILTERS = st.sampled_from([
     {}, {"ids": [1]}, {"ids": [2, 254]}, {"errors_only": True}, {"instructions": ["write", "sync-write"]},

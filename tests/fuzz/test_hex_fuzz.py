@@ -13,9 +13,10 @@ from hypothesis import strategies as st
 
 from tests.fuzz import contracts, generators
 from tests.fuzz.helpers import assert_holds
+from tests.examples import examples
 
 SEEDS = st.integers(0, 2**32)  # the seed is the whole example: the generator rebuilds it from Random(seed)
-FUZZ = settings(max_examples=300, deadline=None)
+FUZZ = settings(max_examples=examples(300), deadline=None)
 
 
 @FUZZ
@@ -36,7 +37,7 @@ def test_valid_hex_reads_back_and_mutations_are_refused_cleanly(seed):
     assert_holds("hex", contracts.check_hex, *generators.hex_input(random.Random(seed)))
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=examples(100), deadline=None)
 @given(st.binary(max_size=64), st.sampled_from([" ", "", ", ", ";", ":", "\n", "\r\n", "\t"]), st.booleans())
 def test_round_trip(data, separator, prefixed):
     if prefixed and not separator:

@@ -18,9 +18,10 @@ from hypothesis import strategies as st
 
 from tests.fuzz import contracts, generators
 from tests.fuzz.helpers import assert_holds
+from tests.examples import examples
 
 SEEDS = st.integers(0, 2**32)  # the seed is the whole example: the generator rebuilds it from Random(seed)
-FUZZ = settings(max_examples=120, deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
+FUZZ = settings(max_examples=examples(120), deadline=None, suppress_health_check=[HealthCheck.too_slow, HealthCheck.function_scoped_fixture])
 FILE_CHECKS = {"plan": contracts.check_plan_file, "bus_file": contracts.check_bus_file, "dump": contracts.check_dump_file}
 
 
@@ -42,27 +43,27 @@ def test_generated_documents(target, seed, folder):
 
 
 @pytest.mark.parametrize("target", sorted(FILE_CHECKS))
-@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=examples(60), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(text=st.text(max_size=300))
 def test_any_text(target, text, folder):
     _run(target, text, folder)
 
 
 @pytest.mark.parametrize("target", sorted(FILE_CHECKS))
-@settings(max_examples=40, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=examples(40), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(data=st.binary(max_size=300))
 def test_any_bytes(target, data, folder):
     _run(target, data, folder)
 
 
 @pytest.mark.parametrize("target", sorted(FILE_CHECKS))
-@settings(max_examples=25, deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
+@settings(max_examples=examples(25), deadline=None, suppress_health_check=[HealthCheck.function_scoped_fixture])
 @given(seed=SEEDS)
 def test_hostile_yaml(target, seed, folder):
     _run(target, generators.hostile_yaml(random.Random(seed)), folder)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=examples(100), deadline=None)
 @given(seed=SEEDS)
 def test_plan_text_names_the_plan(seed):
     text = generators.yaml_text(random.Random(seed), generators.plan_doc(random.Random(seed)))

@@ -22,11 +22,12 @@ from dxlcli.protocol import StatusPacket, builders, encode_instruction, encode_s
 from dxlcli.protocol.parser import DEFAULT_MAX_LENGTH, clean_status
 from tests.fuzz import contracts, generators
 from tests.fuzz.helpers import assert_holds, check_status_paths
+from tests.examples import examples
 
 pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
 
 SEEDS = st.integers(0, 2**32)  # the seed is the whole example: the generator rebuilds it from Random(seed)
-FUZZ = settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+FUZZ = settings(max_examples=examples(300), deadline=None, suppress_health_check=[HealthCheck.too_slow])
 MAX_LENGTHS = st.sampled_from([DEFAULT_MAX_LENGTH, 4096, 64, 10, 4, 3])
 CUTS = st.lists(st.integers(0, 700), max_size=6)
 
@@ -62,7 +63,7 @@ def test_status_replies_decode_the_same_three_ways(seed):
 STUFFY_PARAMS = st.lists(st.one_of(st.binary(max_size=6), st.sampled_from([b"\xff\xff\xfd", b"\xff\xff\xfd\xfd", b"\xff\xff"])), max_size=6).map(b"".join)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=examples(100), deadline=None)
 @given(st.integers(0, 252), st.integers(0, 255), STUFFY_PARAMS, st.binary(max_size=12))
 def test_fast_path_takes_every_clean_status(servo_id, error, params, after):
     """Clean (stuffed as encode_status stuffs) is never declined, whatever follows it."""
@@ -72,7 +73,7 @@ def test_fast_path_takes_every_clean_status(servo_id, error, params, after):
     assert_holds("status_paths", check_status_paths, stream, servo_id, len(params), DEFAULT_MAX_LENGTH)
 
 
-@settings(max_examples=100, deadline=None)
+@settings(max_examples=examples(100), deadline=None)
 @given(st.integers(0, 252), st.binary(max_size=40), st.integers(0, 255))
 def test_every_chunking_of_a_clean_stream(servo_id, params, error):
     stream = encode_instruction(builders.read(servo_id, 132, 4)) + encode_status(builders.status(servo_id, error, params))

@@ -23,6 +23,7 @@ from dxlcli.ops.entry_json import entry_json
 from dxlcli.capture.decode import decode_chunks
 from dxlcli.ops.naming import stream_namer
 from tests.capture.streams import control_loop, logic2_csv
+from tests.examples import examples
 
 needs_writer = pytest.mark.skipif(writer_module.compact_json is None, reason=f"C speed-up not in use: {writer_module.why_not}")
 
@@ -87,7 +88,7 @@ values = st.recursive(
 )
 
 
-@settings(max_examples=600, deadline=None)
+@settings(max_examples=examples(600), deadline=None)
 @given(values)
 def test_any_value_is_written_as_json_writes_it(value):
     for path in ("c", "python"):

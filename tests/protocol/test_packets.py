@@ -20,6 +20,7 @@ from dxlcli.protocol.packets import (
     encode_status,
 )
 from tests import vectors as v
+from tests.examples import examples
 
 
 def length_field(wire: bytes) -> int:
@@ -78,7 +79,7 @@ def test_instruction_packet_names_its_instruction():
 
 
 # ---------------------------------------------------------------- lengths
-@settings(max_examples=60, deadline=None)
+@settings(max_examples=examples(60), deadline=None)
 @given(st.integers(0, 252), st.integers(0, 255), st.binary(max_size=40))
 def test_length_field_counts_instruction_params_and_crc(servo_id, instruction, params):
     wire = encode_instruction(InstructionPacket(servo_id, instruction, params))

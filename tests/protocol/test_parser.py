@@ -6,6 +6,7 @@ from hypothesis import given, settings, strategies as st
 from dxlcli.protocol import BadFrame, Frame, InstructionPacket, StatusPacket, StreamParser, builders as b, encode, parse_all
 from dxlcli.protocol.parser import BAD_CRC, BAD_LENGTH, GARBAGE, TRUNCATED
 from tests import vectors as v
+from tests.examples import examples
 
 pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Python
 
@@ -166,7 +167,7 @@ def test_clean_stream_yields_exactly_the_packets(pkts):
     assert [e.packet for e in parse_all(data)] == pkts
 
 
-@settings(max_examples=300)
+@settings(max_examples=examples(300))
 @given(st.binary(max_size=600), st.lists(st.integers(1, 64), min_size=1, max_size=4))
 def test_arbitrary_bytes_never_crash_and_account_for_every_byte(data, sizes):
     events = feed_in_chunks(data, sizes)

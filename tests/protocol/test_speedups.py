@@ -18,6 +18,7 @@ from hypothesis import given, settings, strategies as st
 from dxlcli.protocol import StreamParser, accel, builders as b, crc16, encode, encode_status
 from dxlcli.protocol.fast import encode_fast_reply
 from dxlcli.protocol.packets import InstructionPacket, StatusPacket
+from tests.examples import examples
 
 try:
     import _dxlcli_speedups as speedups
@@ -87,7 +88,7 @@ def hostile_stream(draw) -> bytes:
 
 
 @needs_speedups
-@settings(max_examples=400, deadline=None)
+@settings(max_examples=examples(400), deadline=None)
 @given(hostile_stream(), st.lists(st.integers(1, 40), min_size=1, max_size=4), st.sampled_from([1024, 0xFFFF, 12]))
 def test_same_events_on_hostile_streams_in_any_chunking(data, sizes, max_length):
     events = same_events(data, sizes, max_length)
@@ -95,7 +96,7 @@ def test_same_events_on_hostile_streams_in_any_chunking(data, sizes, max_length)
 
 
 @needs_speedups
-@settings(max_examples=200, deadline=None)
+@settings(max_examples=examples(200), deadline=None)
 @given(st.lists(wire_packet, min_size=1, max_size=12))
 def test_clean_streams_give_every_packet(packets):
     data = b"".join(packets)

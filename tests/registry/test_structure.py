@@ -136,6 +136,46 @@ def test_index_json_is_in_sync_with_the_data():
     assert INDEX_FILE.read_text() == make_registry_index.index_text(), "run: python tools/make_registry_index.py"
 
 
+def test_parsed_twins_are_in_sync_with_the_data():
+    """Each YAML file's NAME.parsed.json (for fast start-up) was made from exactly its text."""
+    import sys
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "tools"))
+    import make_registry_index
+
+    stale = [twin.name for twin, text in make_registry_index.twin_texts().items() if not twin.exists() or twin.read_text(encoding="utf-8") != text]
+    assert stale == [], "run: python tools/make_registry_index.py"
+
+
+def test_a_twin_gives_the_document_yaml_gives():
+    """Lossless: mappings with number keys (Baud Rate tables) come back with number keys."""
+    from dxlcli.registry.loader import MODELS_DIR, _parsed, _safe_load
+
+    for path in sorted(MODELS_DIR.glob("*.yaml")):
+        text = path.read_text(encoding="utf-8")
+        assert _parsed(path, text) == _safe_load(text), path.name
+
+
+def test_a_twin_made_from_other_text_is_not_used(tmp_path, monkeypatch):
+    """An edited YAML file wins over its old twin: the twin's hash no longer matches."""
+    import shutil
+
+    from dxlcli.registry import loader
+
+    monkeypatch.setattr(loader, "MODELS_DIR", tmp_path)
+    source = Path(loader.__file__).with_name("models") / "x430.yaml"
+    shutil.copy(source, tmp_path / "x430.yaml")
+    shutil.copy(loader.parsed_twin(source), loader.parsed_twin(tmp_path / "x430.yaml"))
+    (entry,) = [e for e in loader.load_file(tmp_path / "x430.yaml") if e.name == "XM430-W350"]
+    original = entry.table.item("Goal Position").max
+    text = (tmp_path / "x430.yaml").read_text(encoding="utf-8")
+    (tmp_path / "x430.yaml").write_text(text.replace("XM430-W350", "XM430-EDITED"), encoding="utf-8")
+    names = [e.name for e in loader.load_file(tmp_path / "x430.yaml")]
+    assert "XM430-EDITED" in names and "XM430-W350" not in names
+    (edited,) = [e for e in loader.load_file(tmp_path / "x430.yaml") if e.name == "XM430-EDITED"]
+    assert edited.table.item("Goal Position").max == original
+
+
 def test_indexed_and_full_loads_agree():
     from dxlcli.registry.loader import load_all
 

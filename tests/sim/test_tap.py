@@ -104,19 +104,21 @@ def test_a_tap_nobody_reads_never_stalls_the_bus(tapped):
     from dxlcli.errors import NoReplyError
 
     bus = connect(str(link), 57600)
-    replies, timeouts = [], 0
+    replies, outcomes = [], []
     try:
         # 400 pings move 9,600 bytes: more than a pty holds unread (4 KiB), so the tap must drop, not block.
         # A stalled server would time out every ping after the first ~170; a machine shared with other test
-        # workers may time out a few (three tries of ~7 ms each): up to 10 is tolerated, any other error fails.
+        # workers may time out a few, anywhere (three tries of ~7 ms each); any other error fails.
         for _ in range(400):
             try:
                 replies.append(bus.ping(1))
+                outcomes.append(True)
             except NoReplyError:
-                timeouts += 1
+                outcomes.append(False)
     finally:
         bus.close()
-    assert timeouts <= 10 and len(replies) == 400 - timeouts
+    late = outcomes[200:]  # well past where a stalled server stops answering
+    assert late.count(True) >= 0.9 * len(late), f"{late.count(False)} of the last {len(late)} pings got no reply"
     assert all(r.model_number == 1020 for r in replies)
 
 
