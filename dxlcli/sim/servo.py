@@ -12,7 +12,8 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass
-from typing import Callable, Dict, List, Optional, Tuple
+import math
+from typing import Any, Callable, Dict, List, Optional, Tuple
 
 from dxlcli.protocol import BROADCAST_ID, InstructionPacket, Instruction
 from dxlcli.protocol.instructions import (
@@ -24,6 +25,10 @@ from dxlcli.protocol.instructions import (
     FACTORY_RESET_OPTIONS,
 )
 from dxlcli.registry import ControlTable, Item, signed_value
+from dxlcli.sim.plant import (
+    CURRENT_BASED_POSITION_MODE, POSITION_MODES, REFERENCE_CURRENT_LIMIT_A, REFERENCE_NO_LOAD_RPM,
+    REFERENCE_STALL_CURRENT_A, VELOCITY_MODE, Command, Motor, Plant,
+)
 
 RESULT_FAIL = 0x01
 INSTRUCTION_ERROR = 0x02
@@ -39,6 +44,9 @@ ROOM_TEMPERATURE_C = 32  # Present Temperature of an idle servo on a bench
 SUPPLY_VOLTS = 12.0
 DEFAULT_SPEED_RPM = 60.0  # when Profile Velocity is 0 ("infinite"): a plausible top speed
 POSITION_CONTROL_MODES = (3,)  # Goal Position limited by Min/Max Position Limit only here
+PLANT_MODES = POSITION_MODES + (VELOCITY_MODE,)  # the modes the plant model drives; the others move simply
+X_SERIES_PWM_MAX = 885  # PWM Limit's maximum on the models whose controller the plant follows (X, MX 2.0)
+TIME_BASED_PROFILE_BIT = 0x04  # Drive Mode bit 2
 
 # Control Table Backup (0x20) and Startup Configuration, e-manual protocol2.md "Control Table Backup" and
 # x/startup_configuration: the firmware each family has them from. A model has the backup only where its
@@ -87,6 +95,10 @@ class SimServo:
         self.pending: Optional[Tuple[int, bytes]] = None  # Reg Write, held until Action
         self._moved_at: Optional[float] = None
         self._position: float = 0.0
+        self._plant: Optional[Plant] = None
+        self._motion: Any = False  # _PlantItems, None (no plant for this model) or False (not looked up yet)
+        self._plant_inputs = b""  # the control table below the plant's outputs, as the command was made from it
+        self._plant_command: Optional[Command] = None
         self._limit_names = frozenset(item.limited_by for item in table.items if item.limited_by)
         # the backup area (Control Table Backup): item name -> bytes; kept in memory only, not in the bus file
         self.backup: Optional[Dict[str, bytes]] = None
@@ -258,12 +270,18 @@ class SimServo:
 
     # ------------------------------------------------------------ motion
     def update(self, now: float) -> None:
-        """Move Present Position toward Goal Position since the last update."""
+        """Move the shaft for the time since the last update: under the plant model (plant.py) where the
+        model has the X-series gains and the mode is a position or velocity one, else the simple motion."""
         goal_item = self.table.role("goal_position")
         present = self.table.role("present_position")
         if goal_item is None or present is None:
             return
         last, self._moved_at = self._moved_at, now
+        motion = self._plant_items()
+        if motion is not None and self.get(motion.mode) in PLANT_MODES:
+            self._update_plant(motion, last, now)
+            return
+        self._plant = None  # a mode the plant does not drive: it starts afresh when one comes back
         if last is None or not self.torque_on:
             self._set_moving(False, 0)
             return
@@ -279,6 +297,33 @@ class SimServo:
             self._position += step if distance > 0 else -step
         self._store(present, int(round(self._position)))
         self._set_moving(self._position != goal, 1 if distance > 0 else -1)
+
+    def _plant_items(self) -> Optional["_PlantItems"]:
+        """The items the plant reads and writes, found once; None for a model it does not drive."""
+        if self._motion is False:
+            self._motion = _PlantItems.find(self.table)
+        return self._motion  # type: ignore[return-value]
+
+    def _update_plant(self, motion: "_PlantItems", last: Optional[float], now: float) -> None:
+        plant = self._plant
+        if plant is None:
+            motion.ticks_per_turn, motion.supply_v = self._ticks_per_turn(), self._supply_volts()  # fixed per model
+            plant = self._plant = Plant(motion.motor(motion.supply_v), motion.ticks_per_turn, self._position)
+            self._plant_inputs = b""
+        elif int(round(plant.position)) != int(round(self._position)):
+            plant.place(self._position)  # moved from outside (a reset, a reboot, a Homing Offset change)
+        inputs = bytes(self.memory[: motion.outputs_start])
+        written = inputs != self._plant_inputs
+        if written:
+            plant.settled = False  # something was written: it may move again
+            self._plant_inputs = inputs
+            self._plant_command = motion.command(self)  # the command depends on nothing else
+        elif plant.settled:
+            return  # at rest and nothing written since: nothing can change (the common idle case, kept cheap)
+        stepped = last is not None and self._plant_command is not None and plant.run(now - last, self._plant_command)
+        if stepped or written or last is None:  # under a period since the last update, nothing written: nothing new
+            self._position = plant.position
+            motion.store(self, plant)
 
     def _units_per_second(self) -> float:
         """Position units per second: Profile Velocity, or DEFAULT_SPEED_RPM when it is 0."""
@@ -580,6 +625,153 @@ class SimServo:
         if level >= 2:
             return True
         return level == 1 and code == Instruction.READ
+
+
+def _reader(item: Item) -> Tuple[int, int, bool]:
+    return item.address, item.end, item.signed
+
+
+class _PlantItems:
+    """The control-table items the plant reads (gains, limits, profile) and writes (Present ...),
+    looked up once per servo: each update then reads raw memory."""
+
+    GAINS = ("Position P Gain", "Position I Gain", "Position D Gain", "Velocity P Gain", "Velocity I Gain")
+
+    def __init__(self, table: ControlTable) -> None:
+        find = table.find
+        self.table = table
+        self.mode = table.role("operating_mode")
+        self.torque = table.role("torque")
+        self.goal_position = table.role("goal_position")
+        self.present_velocity = table.role("present_velocity")
+        self.velocity_scale_rpm = self.present_velocity.scale
+        self.reads = {
+            name: _reader(item)
+            for name, item in (
+                ("kpp", find("Position P Gain")), ("kpi", find("Position I Gain")), ("kpd", find("Position D Gain")),
+                ("kvp", find("Velocity P Gain")), ("kvi", find("Velocity I Gain")),
+                ("kff1", find("Feedforward 1st Gain")), ("kff2", find("Feedforward 2nd Gain")),
+                ("pwm_limit", find("PWM Limit")), ("current_limit", find("Current Limit")), ("goal_current", find("Goal Current")),
+                ("goal_velocity", find("Goal Velocity")), ("drive_mode", find("Drive Mode")),
+                ("profile_velocity", find("Profile Velocity")), ("profile_acceleration", find("Profile Acceleration")),
+            )
+            if item is not None
+        }
+        self.pwm_scale = find("PWM Limit").scale or 100.0 / X_SERIES_PWM_MAX  # % per unit
+        current = find("Current Limit")
+        self.current_scale_a = (current.scale or 1.0) / 1000.0 if current is not None else 0.0
+        self.current_limit_max_a = current.max * self.current_scale_a if current is not None and current.max else None
+        velocity_limit = find("Velocity Limit")
+        self.no_load_rpm = REFERENCE_NO_LOAD_RPM
+        if velocity_limit is not None and velocity_limit.initial and velocity_limit.scale:
+            self.no_load_rpm = velocity_limit.initial * velocity_limit.scale
+        acceleration = find("Profile Acceleration")
+        self.acceleration_scale = acceleration.scale if acceleration is not None and acceleration.unit == "rev/min^2" else None
+        profile = find("Profile Velocity")
+        self.profile_scale_rpm = profile.scale if profile is not None and profile.unit == "rpm" else None
+        self.outputs = [
+            (key, table.role(key) if key.islower() else find(key))
+            for key in ("present_position", "present_velocity", "Present Current", "Present PWM", "Present Load",
+                                 "Position Trajectory", "Velocity Trajectory", "moving", "Moving Status")
+        ]
+        # (key, start, end, lowest, highest) of each item written, the range _store keeps to
+        self.writes = [
+            (key, item.address, item.end, -(1 << (item.size * 8 - 1)), (1 << (item.size * 8)) - 1)
+            for key, item in self.outputs if item is not None
+        ]
+        self.outputs_start = min(start for _, start, _, _, _ in self.writes)  # what lies below is the plant's input
+        self.moving_threshold = table.role("moving_threshold")
+        self.command_buffer = Command()
+        self.ticks_per_turn = 4096  # set with the servo's own figures when its plant is made
+        self.supply_v = 12.0
+
+    @classmethod
+    def find(cls, table: ControlTable) -> Optional["_PlantItems"]:
+        """The plant's items, when ``table`` is an X-series-like servo (the gains with their factory values,
+        PWM Limit of 885, Present Velocity in rpm); else None: it keeps the simple motion."""
+        pwm = table.find("PWM Limit")
+        velocity = table.role("present_velocity")
+        needed = [table.find(name) for name in cls.GAINS] + [table.role("operating_mode"), table.role("torque"), table.find("Goal Velocity")]
+        if any(item is None for item in needed) or pwm is None or pwm.max != X_SERIES_PWM_MAX:
+            return None
+        if any(table.find(name).initial is None for name in cls.GAINS):
+            return None  # factory gains not in the data (XC335): with all gains 0 it would never move
+        if velocity is None or velocity.unit != "rpm" or not velocity.scale:
+            return None
+        return cls(table)
+
+    def motor(self, supply_v: float) -> Motor:
+        stall = REFERENCE_STALL_CURRENT_A
+        if self.current_limit_max_a:
+            stall *= self.current_limit_max_a / REFERENCE_CURRENT_LIMIT_A
+        return Motor.scaled(supply_v, self.no_load_rpm, stall)
+
+    def command(self, servo: "SimServo") -> Command:
+        """What the control table asks for now, in plant units (one Command, refilled each update)."""
+        ticks_per_turn = self.ticks_per_turn
+        memory = servo.memory
+        raw: Dict[str, int] = {
+            name: int.from_bytes(memory[start:end], "little", signed=signed) for name, (start, end, signed) in self.reads.items()
+        }
+        c = self.command_buffer
+        c.torque_on = bool(servo.get(self.torque))
+        c.mode = servo.get(self.mode)
+        c.goal = float(servo.get(self.goal_position))
+        units_per_rpm = ticks_per_turn / 60.0
+        velocity_unit = self.velocity_scale_rpm * units_per_rpm
+        c.velocity_unit = velocity_unit
+        c.goal_velocity = raw.get("goal_velocity", 0) * velocity_unit
+        c.kpp, c.kpi, c.kpd = raw["kpp"] / 128.0, raw["kpi"] / 65536.0, raw["kpd"] / 16.0
+        c.kff1, c.kff2 = raw.get("kff1", 0) / 4.0, raw.get("kff2", 0) / 4.0
+        c.kvp, c.kvi = raw["kvp"] / 128.0, raw["kvi"] / 65536.0
+        c.pwm_limit = float(raw.get("pwm_limit", X_SERIES_PWM_MAX))
+        c.volts_per_pwm = self.supply_v * self.pwm_scale / 100.0
+        c.current_limit_a = raw["current_limit"] * self.current_scale_a if "current_limit" in raw else math.inf
+        goal_current = abs(raw.get("goal_current", 0)) * self.current_scale_a
+        if c.mode == CURRENT_BASED_POSITION_MODE and goal_current > 0:
+            c.current_limit_a = min(c.current_limit_a, goal_current)  # Goal Current bounds the current there
+        c.time_based = bool(raw.get("drive_mode", 0) & TIME_BASED_PROFILE_BIT)
+        profile_v, profile_a = raw.get("profile_velocity", 0), raw.get("profile_acceleration", 0)
+        c.profile_time_s, c.acceleration_time_s = profile_v / 1000.0, profile_a / 1000.0
+        c.profile_velocity = math.inf
+        if profile_v > 0 and self.profile_scale_rpm and not c.time_based:
+            c.profile_velocity = profile_v * self.profile_scale_rpm * units_per_rpm
+        c.profile_acceleration = math.inf
+        if profile_a > 0 and self.acceleration_scale and not c.time_based:
+            c.profile_acceleration = profile_a * self.acceleration_scale / 3600.0 * ticks_per_turn
+        return c
+
+    def store(self, servo: "SimServo", plant: Plant) -> None:
+        """Present Position, Velocity, Current, PWM (Load), the trajectory, Moving and Moving Status from the plant."""
+        velocity_unit = self.velocity_scale_rpm * self.ticks_per_turn / 60.0
+        velocity_units = plant.velocity / velocity_unit
+        torque_on = plant.enabled and servo.torque_on
+        ongoing = torque_on and plant.profile_ongoing
+        threshold = servo.get(self.moving_threshold) if self.moving_threshold is not None else 0
+        goal = servo.get(self.goal_position)
+        # the e-manual's Moving: the profile runs, or |Present Velocity| > Moving Threshold; and ours: still creeping
+        # toward Goal Position (a real servo clears Moving a few units short; waiting on Moving should find it there)
+        creeping = torque_on and plant.position_control and plant.velocity != 0.0 and round(plant.position) != goal
+        moving = ongoing or creeping or abs(velocity_units) > threshold
+        in_position = (torque_on and plant.position_control and not ongoing and plant.velocity == 0.0
+                       and abs(round(plant.position) - goal) <= 1)
+        stall = REFERENCE_STALL_CURRENT_A * ((self.current_limit_max_a or REFERENCE_CURRENT_LIMIT_A) / REFERENCE_CURRENT_LIMIT_A)
+        values = {
+            "present_position": round(plant.position),
+            "present_velocity": round(velocity_units),
+            "Present Current": round(plant.current / self.current_scale_a) if self.current_scale_a else 0,
+            "Present PWM": round(plant.pwm),
+            "Present Load": round(plant.current / stall * 1000),  # 0.1 % of the stall current
+            "Position Trajectory": round(plant.desired_position),
+            "Velocity Trajectory": round(plant.desired_velocity / velocity_unit),
+            "moving": 1 if moving else 0,
+            # bit 0 in position, bit 1 profile ongoing, bits 5-4 the profile's kind
+            "Moving Status": (1 if in_position else 0) | (2 if ongoing else 0) | (plant.profile_kind << 4 if torque_on else 0),
+        }
+        memory = servo.memory
+        for key, start, end, low, high in self.writes:
+            value = max(low, min(high, values[key]))
+            memory[start:end] = value.to_bytes(end - start, "little", signed=value < 0)
 
 
 def is_broadcast(packet: InstructionPacket) -> bool:
