@@ -53,13 +53,29 @@ class Session:
         if item is None:
             return 2
         try:
-            level = self.bus.read(servo_id, item.address, item.size)[0]
-        except NoReplyError:
-            level = 0 if self.bus.probe(servo_id) is not None else 2
+            level = self._read_level(servo_id, item.address, item.size)
         except DxlError:
             level = 2
         levels[servo_id] = min(level, 2)
         return levels[servo_id]
+
+    def _read_level(self, servo_id: int, address: int, size: int) -> int:
+        """The level read from the servo; 0 when it answers pings but twice no read.
+
+        Twice, with a ping between: one read lost on a noisy or dying line
+        would otherwise make a level-2 servo look like level 0 (answers pings
+        only), and every read after that would be refused.
+
+        Raises:
+            NoReplyError: it answers no ping either (it is not there: assume nothing).
+        """
+        for _ in range(2):
+            try:
+                return self.bus.read(servo_id, address, size)[0]
+            except NoReplyError:
+                if self.bus.probe(servo_id) is None:
+                    raise
+        return 0
 
     def status_return_level(self, servo_id: int) -> int:
         """The level known for ``servo_id`` (learnt on first need); 2 when it cannot be told."""

@@ -32,6 +32,8 @@ import pytest
 
 from dxlcli.ops.frame_build import ENCODE_FORMS
 
+pytestmark = pytest.mark.slow  # a real bash, zsh and fish per session: -m 'not slow' skips it in a quick loop
+
 ROOT = Path(__file__).resolve().parents[2]
 SHIPPED = ROOT / "completions"
 BASH_COMPLETION = Path("/usr/share/bash-completion/bash_completion")
@@ -286,7 +288,8 @@ def test_every_encode_instruction_has_a_case():
 
 
 @pytest.mark.parametrize("shell, typed, expected", [
-    pytest.param(shell, typed, expected, id=f"{shell}: {typed}")
+    # one worker per shell: its session (the shell started once, every line typed) is not run again by another
+    pytest.param(shell, typed, expected, id=f"{shell}: {typed}", marks=pytest.mark.xdist_group(f"shell-{shell}"))
     for shell, cases in SESSIONS.items() for typed, expected in cases
 ])
 def test_tab_inserts(after_tab, shell, typed, expected):
@@ -307,6 +310,7 @@ def test_no_tab_prints_an_error(after_tab, shell):
 STUB = """#!{python}
 # dxl as a given click version answers a completion request: the response for the word before the cursor
 import json, os, sys
+
 words = os.environ.get("COMP_WORDS", "").split()
 sys.stdout.write(json.loads(os.environ["DXL_STUB_RESPONSES"]).get(words[-1] if words else "", ""))
 """

@@ -11,6 +11,8 @@ ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "tools"))
 import make_errors_doc  # noqa: E402
 
+pytestmark = pytest.mark.slow  # many dxl subprocesses, shells or pty servers: -m 'not slow' skips it in a quick loop
+
 ROW = re.compile(r"^\| `(?P<env>(?:[A-Z_]+=\S* )*)dxl (?P<command>.+)` \| (?P<code>\d+) \| `(?P<message>.*)` \|$")
 
 

@@ -23,7 +23,7 @@ import yaml
 from tests.conftest import Dxl, stderr_of
 from tests.remote.processes import StderrWatch, dxl_process, error_lines, read_lines, start_sim, stop, wait_for
 
-pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="pseudo-terminals are posix only")
+pytestmark = [pytest.mark.skipif(sys.platform == "win32", reason="pseudo-terminals are posix only"), pytest.mark.slow]
 
 BUS = {"servos": [{"id": i, "model": "XM430-W350", "baud": 57600} for i in (1, 2, 3)]}
 SLOW_BUS = {"servos": [{"id": i, "model": "XM430-W350", "baud": 9600} for i in (1, 2, 3)]}
@@ -186,8 +186,9 @@ def test_port_vanishing_mid_apply_never_reports_a_half_written_servo_as_changed(
         report = validate_output("apply", out if isinstance(out, bytes) else out.encode())  # the contract holds on a port failure too
         failed = [s for s in report["servos"] if s["error"] is not None]
         # the exit code is the first failure's; a servo that timed out before the port went (exit 3) may come first
-        assert failed and failed[0]["error"]["exit_code"] == apply.returncode, report
-        assert all(s["error"]["exit_code"] in (3, 4) for s in failed), report
+        failures = [(s["id"], s["error"]) for s in failed]
+        assert failed and failed[0]["error"]["exit_code"] == apply.returncode, failures
+        assert all(s["error"]["exit_code"] in (3, 4) for s in failed), failures
         for servo in report["servos"]:
             if servo["status"] == "changed":
                 assert all(change["verified"] for change in servo["changes"]), servo

@@ -19,6 +19,8 @@ import pytest
 from tests.json_contract import validate_output
 from tests.outside import DXL, clean_env, error_line, no_traceback, run_dxl
 
+pytestmark = pytest.mark.slow  # many dxl subprocesses, shells or pty servers: -m 'not slow' skips it in a quick loop
+
 FOUR = ["--servo", "1:XM430-W350", "--servo", "2:XM430-W350", "--servo", "3:XL430-W250", "--servo", "4:XM430-W350"]
 
 

@@ -14,6 +14,8 @@ import pytest
 
 from tests.outside import clean_env, error_line, run_dxl, run_many
 
+pytestmark = pytest.mark.slow  # many dxl subprocesses, shells or pty servers: -m 'not slow' skips it in a quick loop
+
 BAD_PORT = "/dev/ttyNOPE0"
 PORT_COMMANDS = {
     "scan": ["scan", "--ids", "1", "--baud", "1M"],
@@ -88,8 +90,10 @@ def _port_used(command, result, expect_good):
     return result.returncode == 4 and BAD_PORT in error_line(result)
 
 
-def test_port_matrix(bench_folder, tmp_path):
-    cases = list(_cases("--port", "sim://bench.yaml", BAD_PORT, PORT_COMMANDS, "DXL_PORT"))
+@pytest.mark.parametrize("command", sorted(PORT_COMMANDS))
+def test_port_matrix(bench_folder, tmp_path, command):
+    """One command in the five positions (one test per command, so that test workers share the matrix out)."""
+    cases = list(_cases("--port", "sim://bench.yaml", BAD_PORT, {command: PORT_COMMANDS[command]}, "DXL_PORT"))
     wrong = [
         f"{command} [{position}] {env} dxl {' '.join(argv)}: exit {result.returncode}: {error_line(result)}"
         for (command, position, argv, env, expect_good), result in _run_matrix(bench_folder, tmp_path, cases, {"DXL_BAUD": "1M"})
@@ -98,8 +102,9 @@ def test_port_matrix(bench_folder, tmp_path):
     assert not wrong, "\n".join(wrong)
 
 
-def test_baud_matrix(bench_folder, tmp_path):
-    cases = list(_cases("--baud", "1M", "57600", BAUD_COMMANDS, "DXL_BAUD"))
+@pytest.mark.parametrize("command", sorted(BAUD_COMMANDS))
+def test_baud_matrix(bench_folder, tmp_path, command):
+    cases = list(_cases("--baud", "1M", "57600", {command: BAUD_COMMANDS[command]}, "DXL_BAUD"))
     wrong = []
     for (command, position, argv, env, expect_good), result in _run_matrix(bench_folder, tmp_path, cases, {"DXL_PORT": "sim://bench.yaml"}):
         used = result.returncode == 0 if expect_good else (result.returncode == 3 and "57600" in error_line(result))

@@ -26,6 +26,8 @@ from tests.remote.processes import (
     RAW_TCP, RFC2217, StderrWatch, dxl_process, error_lines, read_lines, ser2net_path, start_ser2net, start_sim, stop,
 )
 
+pytestmark = pytest.mark.slow  # many dxl subprocesses, shells or pty servers: -m 'not slow' skips it in a quick loop
+
 if sys.platform == "win32":
     pytest.skip("pseudo-terminals are posix only", allow_module_level=True)
 if ser2net_path() is None:

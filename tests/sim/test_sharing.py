@@ -23,7 +23,7 @@ import yaml
 
 from tests.sim.served import child_env, installed_dxl, start_serve, stop
 
-pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="pseudo-terminals and flock are posix only")
+pytestmark = [pytest.mark.skipif(sys.platform == "win32", reason="pseudo-terminals and flock are posix only"), pytest.mark.slow]
 
 DXL = installed_dxl()
 needs_dxl = pytest.mark.skipif(DXL is None, reason="no installed dxl command (pip install -e .)")

@@ -18,7 +18,7 @@ import pytest
 from tests.sim.served import child_env as _env
 from tests.sim.served import stop as _stop
 
-pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="ptys are posix")
+pytestmark = [pytest.mark.skipif(sys.platform == "win32", reason="ptys are posix"), pytest.mark.slow]
 
 WAIT_S = 10.0
 
