@@ -17,12 +17,11 @@ to this code (``setup.py`` bakes ``SOURCE_HASH`` in, computed by
 
 from __future__ import annotations
 
-import hashlib
 import importlib
 import os
 from pathlib import Path
 from types import ModuleType
-from typing import Callable, Optional, Sequence, Tuple
+from typing import Any, Callable, Optional, Sequence, Tuple
 
 PURE_ENV = "DXLCLI_PURE_PYTHON"
 PARSER_MODULE = "_dxlcli_speedups"
@@ -32,9 +31,21 @@ take_frames: Optional[Callable[..., int]] = None
 why_not: str = ""
 
 
+def _sha256() -> Any:
+    """A SHA-256 object; the interpreter's own module first: hashlib starts OpenSSL, 6 ms of every command's start."""
+    try:
+        from _sha2 import sha256  # Python 3.12+
+    except ImportError:
+        try:
+            from _sha256 import sha256  # Python 3.9-3.11
+        except ImportError:
+            from hashlib import sha256
+    return sha256()
+
+
 def source_hash(sources: Sequence[Path]) -> str:
     """SHA-256 over each source's file name and bytes, in order (setup.py bakes the same in)."""
-    digest = hashlib.sha256()
+    digest = _sha256()
     for path in sources:
         digest.update(Path(path).name.encode() + b"\0")
         digest.update(Path(path).read_bytes())

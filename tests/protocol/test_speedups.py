@@ -237,6 +237,9 @@ def test_the_hash_covers_names_and_bytes(tmp_path):
     before = accel.source_hash([one])
     one.write_bytes(b"int y;")
     assert accel.source_hash([one]) != before
+    import hashlib  # the interpreter's own SHA-256 that accel prefers is the same function
+
+    assert accel.source_hash([one, two]) == hashlib.sha256(b"a.c\0int y;\0b.c\0int x;\0").hexdigest()
 
 
 @needs_speedups
