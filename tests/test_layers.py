@@ -19,7 +19,7 @@ PACKAGE = Path(__file__).resolve().parents[1] / "dxlcli"
 # layer -> (dxlcli layers it may import, third-party top-level modules it may import)
 RULES = {
     "errors": (set(), set()),
-    "protocol": ({"errors", "protocol"}, {"_dxlcli_speedups"}),
+    "protocol": ({"errors", "protocol"}, {"_dxlcli_speedups", "_sha2"}),  # _sha2: the interpreter's own SHA-256 on 3.12+ (accel.py)
     "registry": ({"errors", "registry"}, {"yaml"}),
     "capture": ({"errors", "protocol", "registry", "capture"}, set()),  # registry: item names (capture.naming)
     "bus": ({"errors", "protocol", "bus", "sim.__init__"}, {"serial"}),
