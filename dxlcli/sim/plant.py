@@ -87,17 +87,7 @@ class Motor:
         # Kt.(V - Ke.w0)/R = share.Kt.I_stall  ->  Ke = V.(1 - share)/w0; Kt/Ke (the gear losses) as the reference's
         back_emf = supply_v * (1 - COULOMB_FRACTION - VISCOUS_FRACTION) / no_load
         torque_constant = reference.torque_constant / reference.back_emf * back_emf
-        stall_torque = torque_constant * stall_current_a
-        return cls(
-            supply_v=supply_v,
-            resistance_ohm=resistance,
-            torque_constant=torque_constant,
-            back_emf=back_emf,
-            inertia=MECHANICAL_TIME_CONSTANT_S * torque_constant * back_emf / resistance,
-            coulomb_nm=COULOMB_FRACTION * stall_torque,
-            viscous=VISCOUS_FRACTION * stall_torque / no_load,
-            unpowered_coulomb_nm=UNPOWERED_COULOMB_FRACTION * stall_torque,
-        )
+        return _motor(supply_v, resistance, torque_constant, back_emf, torque_constant * stall_current_a, no_load)
 
 
 def _reference() -> Motor:
@@ -107,15 +97,20 @@ def _reference() -> Motor:
     no_load = REFERENCE_NO_LOAD_RPM * 2 * math.pi / 60
     friction = (COULOMB_FRACTION + VISCOUS_FRACTION) * REFERENCE_STALL_TORQUE_NM
     back_emf = (REFERENCE_SUPPLY_V - resistance * friction / torque_constant) / no_load
+    return _motor(REFERENCE_SUPPLY_V, resistance, torque_constant, back_emf, REFERENCE_STALL_TORQUE_NM, no_load)
+
+
+def _motor(supply_v: float, resistance: float, torque_constant: float, back_emf: float, stall_torque: float, no_load: float) -> Motor:
+    """A Motor from its electrical constants: inertia from the mechanical time constant, friction as shares of stall torque."""
     return Motor(
-        supply_v=REFERENCE_SUPPLY_V,
+        supply_v=supply_v,
         resistance_ohm=resistance,
         torque_constant=torque_constant,
         back_emf=back_emf,
         inertia=MECHANICAL_TIME_CONSTANT_S * torque_constant * back_emf / resistance,
-        coulomb_nm=COULOMB_FRACTION * REFERENCE_STALL_TORQUE_NM,
-        viscous=VISCOUS_FRACTION * REFERENCE_STALL_TORQUE_NM / no_load,
-        unpowered_coulomb_nm=UNPOWERED_COULOMB_FRACTION * REFERENCE_STALL_TORQUE_NM,
+        coulomb_nm=COULOMB_FRACTION * stall_torque,
+        viscous=VISCOUS_FRACTION * stall_torque / no_load,
+        unpowered_coulomb_nm=UNPOWERED_COULOMB_FRACTION * stall_torque,
     )
 
 
