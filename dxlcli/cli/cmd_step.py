@@ -114,20 +114,15 @@ def _show(result: Dict[str, Any]) -> None:
 
 
 def _chart(result: Dict[str, Any]) -> Optional[str]:
-    """The response drawn by the plot helper (dxlcli/cli/chart.py), or None with a note when it cannot be drawn."""
-    from dxlcli import errors
-    from dxlcli.cli import render
+    """The response and the commanded step as a chart (cli/chart.py), or None with a note when plotext is missing."""
+    from dxlcli.cli import chart, render
 
-    usage_error = getattr(errors, "UsageError", errors.InputError)  # what the chart helper raises without plotext
+    if not chart.available():
+        render.note("no chart: it needs plotext: pip install 'dxlcli[plot]' (the metrics above are complete)")
+        return None
     name = result["response_item"]
     points = [(sample["time_s"], float(sample["values"][name])) for sample in result["trace"] if name in sample["values"]]
     goal = [(points[0][0], float(result["from"])), (0.0, float(result["from"])), (0.0, float(result["to"])),
             (points[-1][0], float(result["to"]))] if points else []
-    try:
-        from dxlcli.cli import chart
-
-        return chart.render_static({name: points, result["item"]: goal}, title=f"ID {result['id']} step response",
-                                   y_label=f"{name} (raw)")
-    except (ImportError, AttributeError, errors.InputError, usage_error) as error:
-        render.note(f"no chart: {error}")
-        return None
+    return chart.render_static({name: points, result["item"]: goal}, title=f"ID {result['id']} step response",
+                               y_label=f"{name} (raw)")

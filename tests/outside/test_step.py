@@ -15,7 +15,7 @@ import sys
 import pytest
 
 from tests.json_contract import validate_output
-from tests.outside import error_line, no_traceback, run_dxl
+from tests.outside import clean_env, error_line, no_traceback, run_dxl
 from tests.sim.served import installed_dxl, start_serve, stop
 
 pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="dxl sim serve needs pseudo-terminals (posix)")
@@ -154,3 +154,15 @@ def test_ctrl_c_puts_the_start_back_then_exits_130(tmp_path):
     assert report["restored"] == {"goal": 2048, "torque": False, "goal_read": 2048, "torque_read": False, "verified": True}
     assert report["duration_s"] < 30
     assert error_line(result) == "Error: interrupted (SIGINT): ID 1: the step was stopped; Goal Position back to 2048 and torque off, verified"
+
+
+def test_without_plotext_the_metrics_print_and_a_note_says_why_there_is_no_chart(tmp_path):
+    (tmp_path / "bus.yaml").write_text(BUS)
+    shim = tmp_path / "shim"
+    shim.mkdir()
+    (shim / "plotext.py").write_text("raise ImportError('hidden by the test')\n")
+    result = run_dxl(["--port", "sim://bus.yaml", "step", "1", "--from", "1000", "--to", "1100", "--duration", "0.3"],
+                     cwd=tmp_path, env=clean_env(PYTHONPATH=str(shim)))
+    assert result.returncode == 0 and no_traceback(result), result.stderr.decode()
+    assert b"rise time (10-90 %)" in result.stdout and b"\xe2\x94\x8c" not in result.stdout  # the metrics, no chart frame
+    assert "no chart: it needs plotext: pip install 'dxlcli[plot]'" in result.stderr.decode()
