@@ -104,6 +104,7 @@ def both_parsers(request):
     has no switch: ``tests.fuzz.helpers.check_status_paths`` holds it equal to the
     parser in whichever mode this sets (and, in the C run, the C events equal to
     pure Python's), so a module using both checks all three paths against each other."""
+    import dxlcli.protocol.parser  # noqa: F401  (its import is what loads the C speed-up into accel)
     from dxlcli.protocol import accel
 
     if request.param == "c" and accel.take_frames is None:

@@ -95,6 +95,8 @@ def test_module_respects_the_import_rule(path):
         ("dxlcli.capture", ("serial", "click", "rich", "yaml", "dxlcli.registry", "dxlcli.ops")),
         ("dxlcli", ("serial", "click", "rich", "yaml", "dxlcli.bus", "dxlcli.ops", "dxlcli.api")),  # exports load on use
         ("dxlcli.api", ("click", "rich", "dxlcli.cli")),
+        # parsing what a user typed (an ID list at TAB completion) loads no parser and no C speed-up
+        ("dxlcli.ops.targets", ("dxlcli.protocol.parser", "dxlcli.protocol.accel", "_dxlcli_speedups", "click", "rich", "yaml")),
     ],
 )
 def test_importing_a_layer_loads_nothing_heavier(module, forbidden):

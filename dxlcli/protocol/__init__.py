@@ -1,40 +1,73 @@
 """The sans-I/O Protocol 2.0 core: packets, CRC, stuffing, builders, stream parser.
 
 Imports only the stdlib and ``dxlcli.errors``: no serial, click, rich or yaml.
+
+The names below are loaded on first use (PEP 562): importing one small
+module of the package (``protocol.numbers`` to parse an ID, say, for TAB
+completion) does not load the parser and its C speed-up too.
 """
 
-from dxlcli.protocol import builders
-from dxlcli.protocol.crc import crc16
-from dxlcli.protocol.fast import FastReply, FastSlot, encode_fast_reply, split_fast_reply
-from dxlcli.protocol.fields import decode_fields, hex_bytes, le_value, request_lengths
-from dxlcli.protocol.instructions import (
-    ALERT_BIT,
-    BACKUP_OPTIONS,
-    BROADCAST_ID,
-    CLEAR_OPTIONS,
-    ERROR_MEANINGS,
-    ERROR_NAMES,
-    FACTORY_RESET_OPTIONS,
-    INSTRUCTIONS,
-    MAX_ID,
-    Instruction,
-    Reply,
-    describe_error,
-    error_name,
-    instruction_key,
-    instruction_title,
-)
-from dxlcli.protocol.packets import (
-    InstructionPacket,
-    Packet,
-    StatusPacket,
-    check_id,
-    encode,
-    encode_instruction,
-    encode_status,
-)
-from dxlcli.protocol.parser import BadFrame, Event, Frame, StreamParser, parse_all
-from dxlcli.protocol.stuffing import stuff, unstuff
+from __future__ import annotations
+
+import importlib
+from typing import Any, List
+
+_HOMES = {  # name -> the module that defines it, imported on first use
+    "ALERT_BIT": "instructions",
+    "BACKUP_OPTIONS": "instructions",
+    "BadFrame": "parser",
+    "BROADCAST_ID": "instructions",
+    "check_id": "packets",
+    "CLEAR_OPTIONS": "instructions",
+    "crc16": "crc",
+    "decode_fields": "fields",
+    "describe_error": "instructions",
+    "encode": "packets",
+    "encode_fast_reply": "fast",
+    "encode_instruction": "packets",
+    "encode_status": "packets",
+    "ERROR_MEANINGS": "instructions",
+    "error_name": "instructions",
+    "ERROR_NAMES": "instructions",
+    "Event": "parser",
+    "FACTORY_RESET_OPTIONS": "instructions",
+    "FastReply": "fast",
+    "FastSlot": "fast",
+    "Frame": "parser",
+    "hex_bytes": "fields",
+    "Instruction": "instructions",
+    "instruction_key": "instructions",
+    "instruction_title": "instructions",
+    "InstructionPacket": "packets",
+    "INSTRUCTIONS": "instructions",
+    "le_value": "fields",
+    "MAX_ID": "instructions",
+    "Packet": "packets",
+    "parse_all": "parser",
+    "Reply": "instructions",
+    "request_lengths": "fields",
+    "split_fast_reply": "fast",
+    "StatusPacket": "packets",
+    "StreamParser": "parser",
+    "stuff": "stuffing",
+    "unstuff": "stuffing",
+}
+
+
+def __getattr__(name: str) -> Any:
+    if name == "builders":
+        return importlib.import_module("dxlcli.protocol.builders")
+    home = _HOMES.get(name)
+    if home is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    value = getattr(importlib.import_module(f"dxlcli.protocol.{home}"), name)
+    globals()[name] = value  # later look-ups skip __getattr__
+    return value
+
+
+def __dir__() -> List[str]:
+    return sorted(set(globals()) | set(__all__))
+
 
 __all__ = [
     "ALERT_BIT",

@@ -29,6 +29,7 @@ PARSER_SOURCES = (Path(__file__).with_name("_speedups.c"),)
 
 take_frames: Optional[Callable[..., int]] = None
 why_not: str = ""
+_loaded = False  # load() ran: the parser was imported (it calls load)
 
 
 def _sha256() -> Any:
@@ -72,8 +73,8 @@ def built(module_name: str, sources: Sequence[Path]) -> Tuple[Optional[ModuleTyp
 
 def load(frame: type, instruction: type, status: type, unstuff: Callable[[bytes], bytes]) -> None:
     """Called once by ``parser``, with the classes the events are built from."""
-    global take_frames, why_not
-    take_frames = None
+    global take_frames, why_not, _loaded
+    take_frames, _loaded = None, True
     speedups, why_not = built(PARSER_MODULE, PARSER_SOURCES)
     if speedups is None:
         return
@@ -82,5 +83,7 @@ def load(frame: type, instruction: type, status: type, unstuff: Callable[[bytes]
 
 
 def status() -> str:
-    """One line for ``dxl doctor`` and the docs: whether the parser's C speed-up is in use."""
+    """One line for the docs and bug reports: whether the parser's C speed-up is in use."""
+    if not _loaded:  # the parser loads the speed-up when it is first imported
+        importlib.import_module("dxlcli.protocol.parser")
     return "C speed-up in use" if take_frames is not None else f"pure Python ({why_not})"
