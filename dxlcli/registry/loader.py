@@ -46,9 +46,19 @@ def parsed_twin(path: Path) -> Path:
 
 
 def source_sha256(text: str) -> str:
+    """The SHA-256 of ``text`` (UTF-8), from the interpreter's own module where it has one:
+    hashlib starts OpenSSL, 10 ms of every TAB that completes an item name."""
+    import importlib
+
+    data = text.encode("utf-8")
+    for name in ("_sha2", "_sha256"):  # Python 3.12+, 3.9-3.11
+        try:
+            return importlib.import_module(name).sha256(data).hexdigest()
+        except ImportError:
+            continue
     import hashlib
 
-    return hashlib.sha256(text.encode("utf-8")).hexdigest()
+    return hashlib.sha256(data).hexdigest()
 
 
 def to_json_document(value: Any) -> Any:
