@@ -12,12 +12,12 @@ from __future__ import annotations
 import json
 import signal
 import subprocess
-import threading
 
 import pytest
 
 from tests.json_contract import validate_output
 from tests.outside import DXL, clean_env, error_line, no_traceback, run_dxl
+from tests.sim.served import first_line
 
 pytestmark = pytest.mark.slow  # many dxl subprocesses, shells or pty servers: -m 'not slow' skips it in a quick loop
 
@@ -137,15 +137,6 @@ def _ignore_sigint():
     signal.signal(signal.SIGINT, signal.SIG_IGN)  # as a job started with & from a script inherits it
 
 
-def _first_line(stream, timeout: float = 30.0) -> bytes:
-    """The first line the process writes on ``stream`` (b"" if none came in time): proof it is under way."""
-    lines: list = []
-    reader = threading.Thread(target=lambda: lines.append(stream.readline()), daemon=True)
-    reader.start()
-    reader.join(timeout)
-    return lines[0] if lines else b""
-
-
 # what each prints once it is under way (a signal before that is an interrupted start, exit 130, not a stop)
 @pytest.mark.parametrize("argv,ready_on,code", [
     (["read", "1", "Present Position", "--watch", "--json"], "stdout", 0),
@@ -157,12 +148,12 @@ def test_long_running_commands_stop_on_signals_even_with_sigint_ignored(argv, re
     command = [DXL] + argv + ["--port", "sim://"] if argv[0] in ("sniff", "--verbose") else [DXL, "--port", "sim://"] + argv
     process = subprocess.Popen(command, stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=clean_env(), preexec_fn=_ignore_sigint)
     try:
-        first = _first_line(process.stdout if ready_on == "stdout" else process.stderr)
+        first = first_line(process, 30.0, stderr=ready_on == "stderr")
         assert first, f"{argv[0]} printed nothing on {ready_on}"
         process.send_signal(stop)
         _, err = process.communicate(timeout=20)
     finally:
         if process.poll() is None:
             process.kill()
-    assert process.returncode == code, (first + err).decode()
+    assert process.returncode == code, first + "\n" + err.decode()
     assert b"Traceback" not in err

@@ -44,13 +44,13 @@ def installed_dxl() -> Optional[str]:
     return shutil.which("dxl")
 
 
-def first_line(process: subprocess.Popen, timeout_s: float = START_WAIT_S) -> str:
-    """The first stdout line of ``process`` ('' if it closed stdout or said nothing in time); posix only."""
+def first_line(process: subprocess.Popen, timeout_s: float = START_WAIT_S, *, stderr: bool = False) -> str:
+    """The first stdout (or stderr) line of ``process`` ('' if it closed it or said nothing in time); posix only."""
     import select
 
     deadline = time.monotonic() + timeout_s
     data = b""
-    fd = process.stdout.fileno()
+    fd = (process.stderr if stderr else process.stdout).fileno()
     while not data.endswith(b"\n"):
         left = deadline - time.monotonic()
         if left <= 0 or not select.select([fd], [], [], left)[0]:
