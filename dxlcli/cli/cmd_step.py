@@ -44,25 +44,31 @@ def step(servo_id: str, item_name: str, start: str, end: str, duration_s: float,
     """
     from dxlcli.cli import render
     from dxlcli.errors import DxlError, InputError, Interrupted
+    from dxlcli.ops.csvlog import CsvLog
     from dxlcli.ops.step import step_response, write_csv
     from dxlcli.ops.targets import parse_id
 
     settings = app()
     target = parse_id(servo_id)
     session = settings.session()
+    log = CsvLog(csv_path, units=True) if csv_path is not None else None  # a path that cannot be written fails before anything moves
     try:
-        result = step_response(session, target, start, end, item_name=item_name, duration_s=duration_s, note=settings.note)
-    except InputError:
-        raise  # before anything moved: no document (docs/json.md, Failures)
-    except Interrupted:
-        raise
-    except DxlError as error:
-        if settings.json:
-            emit_failed_object(target, item_name, error)
-        raise
-    if csv_path is not None:
-        rows = write_csv(csv_path, result, session.table(target))
-        settings.note(f"{rows} row(s) in {csv_path}")
+        try:
+            result = step_response(session, target, start, end, item_name=item_name, duration_s=duration_s, note=settings.note)
+        except InputError:
+            raise  # before anything moved: no document (docs/json.md, Failures)
+        except Interrupted:
+            raise
+        except DxlError as error:
+            if settings.json:
+                emit_failed_object(target, item_name, error)
+            raise
+        if log is not None:
+            rows = write_csv(log, result, session.table(target))
+            settings.note(f"{rows} row(s) in {csv_path}")
+    finally:
+        if log is not None:
+            log.close()
     if settings.json:
         render.emit_json(result)
         return

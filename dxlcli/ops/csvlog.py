@@ -12,7 +12,7 @@ see every sample taken.
 from __future__ import annotations
 
 import csv
-from typing import IO, Any, Optional
+from typing import IO, Any, Dict, Optional, Sequence
 
 from dxlcli.errors import OutputError
 from dxlcli.ops.sampling import Sample
@@ -51,9 +51,14 @@ class CsvLog:
         """The sample's rows (none for a lost sample, or a servo that failed in it); how many."""
         if sample.records is None:
             return 0
-        time_text = f"{sample.time_s:.6f}"
+        return self.write_records(sample.time_s, sample.records)
+
+    def write_records(self, time_s: float, records: Sequence[Dict[str, Any]]) -> int:
+        """Rows at ``time_s`` for ``records`` (``{"id", "item", "value"[, "value_in_unit"]}``, as read_items gives
+        them; failed ones are left out); how many."""
+        time_text = f"{time_s:.6f}"
         rows = []
-        for record in sample.records:
+        for record in records:
             if record.get("error") or "value" not in record:
                 continue
             row = [time_text, record["id"], record["item"], record["value"]]

@@ -23,7 +23,6 @@ Imports ops, registry, errors only (no click, no rich).
 
 from __future__ import annotations
 
-import csv
 import math
 import time
 from dataclasses import dataclass, field
@@ -31,6 +30,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.errors import InputError, VerifyError
 from dxlcli.ops.changes import refuse_unreadable
+from dxlcli.ops.csvlog import CsvLog
 from dxlcli.ops.interrupts import finishing_step, raise_if_stopped, stop_requested
 from dxlcli.ops.sampling import ExchangeClock
 from dxlcli.ops.session import Session
@@ -373,31 +373,23 @@ def _trace_records(trace: Trace) -> List[Dict[str, Any]]:
     ]
 
 
-def write_csv(path: str, record: Dict[str, Any], table: Optional[ControlTable] = None) -> int:
-    """Every sample of ``record["trace"]`` as ``time_s,id,item,value,value_in_unit`` rows; returns the rows written.
+def write_csv(log: CsvLog, record: Dict[str, Any], table: Optional[ControlTable] = None) -> int:
+    """Every sample of ``record["trace"]`` to ``log`` (``time_s,id,item,value,value_in_unit``); returns the rows written.
+
+    The log is opened by the caller before the step, so a path that cannot be written fails before anything moves.
 
     Raises:
         OutputError: the file cannot be written.
     """
-    from dxlcli.errors import OutputError
-
-    scales: Dict[str, Optional[Item]] = {}
-    if table is not None:
-        for sample in record["trace"][:1]:
-            for name in sample["values"]:
-                scales[name] = table.find(name)
+    items: Dict[str, Optional[Item]] = {}
     rows = 0
-    try:
-        with open(path, "w", newline="", encoding="utf-8") as handle:
-            out = csv.writer(handle)
-            out.writerow(["time_s", "id", "item", "value", "value_in_unit"])
-            for sample in record["trace"]:
-                for name, value in sample["values"].items():
-                    item = scales.get(name)
-                    in_unit = to_unit(item, value) if item is not None else None
-                    out.writerow([f"{sample['time_s']:.6f}", record["id"], name, value, "" if in_unit is None else f"{in_unit:g}"])
-                    rows += 1
-    except OSError as error:
-        raise OutputError(f"cannot write {path}: {error.strerror or error}") from error
+    for sample in record["trace"]:
+        records = []
+        for name, value in sample["values"].items():
+            if name not in items:
+                items[name] = table.find(name) if table is not None else None
+            in_unit = to_unit(items[name], value) if items[name] is not None else None
+            records.append({"id": record["id"], "item": name, "value": value, "value_in_unit": in_unit})
+        rows += log.write_records(sample["time_s"], records)
     return rows
 

@@ -166,3 +166,12 @@ def test_without_plotext_the_metrics_print_and_a_note_says_why_there_is_no_chart
     assert result.returncode == 0 and no_traceback(result), result.stderr.decode()
     assert b"rise time (10-90 %)" in result.stdout and b"\xe2\x94\x8c" not in result.stdout  # the metrics, no chart frame
     assert "no chart: it needs plotext: pip install 'dxlcli[plot]'" in result.stderr.decode()
+
+
+def test_a_csv_path_that_cannot_be_written_fails_before_anything_moves(tmp_path):
+    (tmp_path / "bus.yaml").write_text(BUS)
+    result = run_dxl(["--port", "sim://bus.yaml", "step", "1", "--from", "1000", "--to", "1100", "--csv", str(tmp_path / "missing" / "s.csv")],
+                     cwd=tmp_path)
+    assert result.returncode == 74 and no_traceback(result)
+    assert error_line(result) == f"Error: cannot write the CSV file {tmp_path / 'missing' / 's.csv'}: No such file or directory"
+    assert "torque on for the step" not in result.stderr.decode()  # nothing was written to the servo
