@@ -24,11 +24,11 @@ from __future__ import annotations
 from typing import Any, Callable, Dict, Optional
 
 from dxlcli.errors import DeviceError, InputError, VerifyError
-from dxlcli.ops.changes import refuse_unreadable, torque_back_on, torque_off_if_on, write_verified
+from dxlcli.ops.changes import read_value, refuse_unreadable, torque_back_on, torque_off_if_on, write_verified
 from dxlcli.ops.interrupts import finishing_step
 from dxlcli.ops.records import change_record
 from dxlcli.ops.session import Session
-from dxlcli.registry import ControlTable, Item, check_range, from_bytes, parse_value
+from dxlcli.registry import ControlTable, Item, check_range, parse_value
 
 Note = Callable[[str], None]
 
@@ -39,10 +39,6 @@ TOLERANCE = 4  # position units Present Position may differ from VALUE after the
 
 def _quiet(_: str) -> None:
     pass
-
-
-def _read(session: Session, servo_id: int, item: Item) -> int:
-    return from_bytes(item, session.bus.read(servo_id, item.address, item.size))
 
 
 def centre(table: ControlTable) -> int:
@@ -85,10 +81,10 @@ def zero_joint(session: Session, servo_id: int, at: Optional[str] = None, clear:
         raise DeviceError(f"ID {servo_id} ({table.model}) has no Homing Offset to zero it with", servo_id)
     refuse_unreadable(session, servo_id, "it cannot be zeroed")
     mode_item = table.role("operating_mode")
-    mode = _read(session, servo_id, mode_item) if mode_item is not None else None
+    mode = read_value(session, servo_id, mode_item) if mode_item is not None else None
     single_turn = mode in SINGLE_TURN_MODES
-    old = _read(session, servo_id, homing)
-    position = _read(session, servo_id, present)
+    old = read_value(session, servo_id, homing)
+    position = read_value(session, servo_id, present)
     target: Optional[int] = None
     if clear:
         new = 0
@@ -108,7 +104,7 @@ def zero_joint(session: Session, servo_id: int, at: Optional[str] = None, clear:
         torque_was_on = torque_off_if_on(session, servo_id, table, note)
         try:
             verified = write_verified(session, servo_id, homing, new, verb="set")
-            after = _read(session, servo_id, present)
+            after = read_value(session, servo_id, present)
         finally:
             if torque_was_on:
                 torque_back_on(session, servo_id, table, note)

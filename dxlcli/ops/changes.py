@@ -13,6 +13,11 @@ from dxlcli.registry import ControlTable, Item, from_bytes, to_bytes
 Note = Callable[[str], None]
 
 
+def read_value(session: Session, servo_id: int, item: Item) -> int:
+    """The value of ``item`` read from ``servo_id`` now (one Read of its bytes)."""
+    return from_bytes(item, session.bus.read(servo_id, item.address, item.size))
+
+
 def torque_off_if_on(session: Session, servo_id: int, table: ControlTable, note: Note) -> bool:
     """Turn torque off when it is on (EEPROM is locked while it is); True when it was on.
 
@@ -22,7 +27,7 @@ def torque_off_if_on(session: Session, servo_id: int, table: ControlTable, note:
     torque = table.role("torque")
     if torque is None or session.status_return_level(servo_id) == 0:
         return False
-    if not from_bytes(torque, session.bus.read(servo_id, torque.address, torque.size)):
+    if not read_value(session, servo_id, torque):
         return False
     session.bus.write(servo_id, torque.address, b"\x00")
     note(f"ID {servo_id}: torque was on; turned it off to change EEPROM")
@@ -76,7 +81,7 @@ def write_verified(session: Session, servo_id: int, item: Item, value: int, verb
     write_item(session, servo_id, item, to_bytes(item, value))
     if not item.readable or session.status_return_level(servo_id) == 0:
         return None  # level 0 answers pings only: nothing can be read back
-    back = from_bytes(item, session.bus.read(servo_id, item.address, item.size))
+    back = read_value(session, servo_id, item)
     if back != value:
         raise VerifyError(f"ID {servo_id}: {verb} {item.name} = {value} but it reads back {back}")
     return True

@@ -14,7 +14,7 @@ from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.bus import PingReply
 from dxlcli.errors import CommunicationError, DeviceError, DxlError, InputError, PortError, VerifyError
-from dxlcli.ops.changes import is_status_level_item, write_item
+from dxlcli.ops.changes import is_status_level_item, read_value, write_item
 from dxlcli.ops.records import ServoInfo, error_record
 from dxlcli.ops.session import Session
 from dxlcli.ops.values import item_record
@@ -266,7 +266,7 @@ def write_items(
         torque = _torque_item(eeprom[0])
         if session.status_return_level(servo_id) == 0:
             continue  # torque cannot be read: an EEPROM write with torque on fails silently (the record says unverified)
-        if from_bytes(torque, session.bus.read(servo_id, torque.address, torque.size)):
+        if read_value(session, servo_id, torque):
             if not torque_off:
                 raise DxlError(
                     f"ID {servo_id}: {eeprom[0].item.name} is in EEPROM and Torque Enable is on, so the servo "
@@ -324,7 +324,7 @@ def write_items(
             pass  # answers pings only: nothing can be read back
         elif check and not reg and write.item.readable:
             try:
-                back = from_bytes(write.item, session.bus.read(write.servo_id, write.item.address, write.item.size))
+                back = read_value(session, write.servo_id, write.item)
                 record["verified"] = back == write.value
                 if back != write.value:
                     raise VerifyError(
@@ -355,7 +355,7 @@ def set_torque(session: Session, ids: Sequence[int], on: bool, failures: Optiona
             if session.status_return_level(servo_id) == 0:  # pings only: sent, but it cannot be read back
                 out.append({"id": servo_id, "torque": on, "verified": None, "status_return_level": 0})
                 continue
-            back = from_bytes(torque, session.bus.read(servo_id, torque.address, torque.size))
+            back = read_value(session, servo_id, torque)
             if back != int(on):
                 raise VerifyError(f"ID {servo_id}: Torque Enable reads {back} after writing {int(on)}")
         except DxlError as error:
@@ -377,7 +377,7 @@ def alert_report(session: Session) -> List[Dict[str, Any]]:
             table = session.table(servo_id)
             item = table.role("hardware_error")
             if item is not None:
-                value = from_bytes(item, session.bus.read(servo_id, item.address, item.size))
+                value = read_value(session, servo_id, item)
                 entry.update(hardware_error=value, errors=hardware_errors(table, value))
         except DxlError:
             pass  # the alert is still worth reporting without its details

@@ -29,7 +29,7 @@ from dataclasses import dataclass, field
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.errors import InputError, VerifyError
-from dxlcli.ops.changes import refuse_unreadable
+from dxlcli.ops.changes import read_value, refuse_unreadable
 from dxlcli.ops.csvlog import CsvLog
 from dxlcli.ops.interrupts import finishing_step, raise_if_stopped, stop_requested
 from dxlcli.ops.sampling import ExchangeClock
@@ -155,10 +155,6 @@ class _Reader:
         self.exchange.close()
 
 
-def _read(session: Session, servo_id: int, item: Item) -> int:
-    return from_bytes(item, session.bus.read(servo_id, item.address, item.size))
-
-
 def step_items(table: ControlTable, name: str) -> Tuple[Item, Item]:
     """The goal item stepped and the item that responds (Present Position, or Present Velocity).
 
@@ -191,8 +187,8 @@ def _check_limits(session: Session, servo_id: int, table: ControlTable, item: It
     """The limits the firmware would refuse a goal beyond (Data Limit Error): refused here first, with their names."""
     if item.name == "Goal Position" and mode == SINGLE_TURN_MODE:
         low_item, high_item = table.find("Min Position Limit"), table.find("Max Position Limit")
-        low = _read(session, servo_id, low_item) if low_item is not None else None
-        high = _read(session, servo_id, high_item) if high_item is not None else None
+        low = read_value(session, servo_id, low_item) if low_item is not None else None
+        high = read_value(session, servo_id, high_item) if high_item is not None else None
         for value in values:
             if (low is not None and value < low) or (high is not None and value > high):
                 raise InputError(
@@ -201,7 +197,7 @@ def _check_limits(session: Session, servo_id: int, table: ControlTable, item: It
     elif item.name == "Goal Velocity":
         limit_item = table.find("Velocity Limit")
         if limit_item is not None:
-            limit = _read(session, servo_id, limit_item)
+            limit = read_value(session, servo_id, limit_item)
             for value in values:
                 if abs(value) > limit:
                     raise InputError(f"{item.name} {value} is beyond ID {servo_id}'s Velocity Limit {limit}; nothing was moved")
@@ -246,16 +242,16 @@ def step_response(
     if torque_item is None:
         raise InputError(f"{table.model} has no Torque Enable: it cannot be stepped")
     refuse_unreadable(session, servo_id, "its response cannot be recorded")
-    mode = _read(session, servo_id, mode_item) if mode_item is not None else None
+    mode = read_value(session, servo_id, mode_item) if mode_item is not None else None
     _check_mode(table, servo_id, goal_item, mode)
     _check_limits(session, servo_id, table, goal_item, mode, (start, end))
     recorded = [table.find(name) for name in RECORDED]
     items = [found for found in recorded if found is not None]
     position_item = table.role("present_position")
 
-    torque_was = _read(session, servo_id, torque_item)
-    goal_was = _read(session, servo_id, goal_item)
-    position_was = _read(session, servo_id, position_item) if position_item is not None else None
+    torque_was = read_value(session, servo_id, torque_item)
+    goal_was = read_value(session, servo_id, goal_item)
+    position_was = read_value(session, servo_id, position_item) if position_item is not None else None
     reader = _Reader(session, servo_id, items, clock)
     trace = Trace(items)
     record: Dict[str, Any] = {
@@ -335,8 +331,8 @@ def _restore(session: Session, servo_id: int, reader: _Reader, torque_item: Item
             reader.write(goal_item, goal_was)
         else:
             reader.write(goal_item, goal_was)
-        goal_read = _read(session, servo_id, goal_item)
-        torque_read = _read(session, servo_id, torque_item)
+        goal_read = read_value(session, servo_id, goal_item)
+        torque_read = read_value(session, servo_id, torque_item)
     return {
         "goal": goal_was, "torque": bool(torque_was), "goal_read": goal_read, "torque_read": bool(torque_read),
         "verified": goal_read == goal_was and bool(torque_read) == bool(torque_was),
