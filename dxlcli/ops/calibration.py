@@ -21,24 +21,19 @@ Present Position), so the joint does not jump.
 
 from __future__ import annotations
 
-from typing import Any, Callable, Dict, Optional
+from typing import Any, Dict, Optional
 
 from dxlcli.errors import DeviceError, InputError, VerifyError
-from dxlcli.ops.changes import read_value, refuse_unreadable, torque_back_on, torque_off_if_on, write_verified
+from dxlcli.ops.changes import Note, no_note, read_value, refuse_unreadable, torque_back_on, torque_off_if_on, write_verified
 from dxlcli.ops.interrupts import finishing_step
 from dxlcli.ops.records import change_record
 from dxlcli.ops.session import Session
 from dxlcli.registry import ControlTable, Item, check_range, parse_value
 
-Note = Callable[[str], None]
 
 SINGLE_TURN_MODES = (3,)  # Position Control Mode: Present Position within one turn
 SINGLE_TURN_OFFSET = 1024  # the e-manual: in Position Control Mode an offset outside -1024..1024 is ignored
 TOLERANCE = 4  # position units Present Position may differ from VALUE after the change (encoder noise, a settling horn)
-
-
-def _quiet(_: str) -> None:
-    pass
 
 
 def centre(table: ControlTable) -> int:
@@ -57,7 +52,7 @@ def ticks_per_turn(table: ControlTable) -> int:
     return 4096
 
 
-def zero_joint(session: Session, servo_id: int, at: Optional[str] = None, clear: bool = False, note: Note = _quiet) -> Dict[str, Any]:
+def zero_joint(session: Session, servo_id: int, at: Optional[str] = None, clear: bool = False, note: Note = no_note) -> Dict[str, Any]:
     """Set ``servo_id``'s Homing Offset so that Present Position reads ``at`` (default the model's centre),
     or with ``clear`` set it to 0.
 

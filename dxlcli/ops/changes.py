@@ -10,7 +10,11 @@ from dxlcli.ops.session import Session
 from dxlcli.protocol import builders
 from dxlcli.registry import ControlTable, Item, from_bytes, to_bytes
 
-Note = Callable[[str], None]
+Note = Callable[[str], None]  # where an op says what it did ("ID 1: torque back on"); the CLI's --quiet mutes it
+
+
+def no_note(_: str) -> None:
+    """The Note of a caller that wants none (the Python API, tests)."""
 
 
 def read_value(session: Session, servo_id: int, item: Item) -> int:

@@ -26,18 +26,16 @@ from __future__ import annotations
 import math
 import time
 from dataclasses import dataclass, field
-from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.errors import InputError, VerifyError
-from dxlcli.ops.changes import read_value, refuse_unreadable
+from dxlcli.ops.changes import Note, no_note, read_value, refuse_unreadable
 from dxlcli.ops.csvlog import CsvLog
 from dxlcli.ops.interrupts import finishing_step, raise_if_stopped, stop_requested
-from dxlcli.ops.sampling import ExchangeClock
+from dxlcli.ops.sampling import Clock, ExchangeClock
 from dxlcli.ops.session import Session
 from dxlcli.registry import ControlTable, Item, from_bytes, parse_value, to_bytes, to_unit
 
-Note = Callable[[str], None]
-Clock = Callable[[], float]
 
 STEP_ITEMS = {"Goal Position": "Present Position", "Goal Velocity": "Present Velocity"}
 RECORDED = ("Present Current", "Present Velocity", "Present Position")  # read each sample, where the model has them
@@ -51,10 +49,6 @@ DEFAULT_DURATION_S = 1.5
 BASELINE_S = 0.1  # recorded at A before the step (negative times)
 SETTLE_TIMEOUT_S = 5.0  # the most spent waiting to be at A (and back at the start afterwards)
 SETTLE_HOLD_S = 0.1  # how long within the band counts as settled at A (a time: sampling rates differ a hundredfold)
-
-
-def _quiet(_: str) -> None:
-    pass
 
 
 @dataclass
@@ -213,7 +207,7 @@ def step_response(
     duration_s: float = DEFAULT_DURATION_S,
     baseline_s: float = BASELINE_S,
     settle_timeout_s: float = SETTLE_TIMEOUT_S,
-    note: Note = _quiet,
+    note: Note = no_note,
     clock: Clock = time.monotonic,
 ) -> Dict[str, Any]:
     """Step ``servo_id``'s ``item_name`` from ``start_text`` to ``end_text`` (raw, or with the unit: ``90deg``,
