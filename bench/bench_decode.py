@@ -2,10 +2,13 @@
 
     python bench/bench_decode.py [--mb 20] [--memory-mb 200] [--skip-memory]
 
-Builds a realistic mixed half-duplex stream from the protocol builders (a
-control loop of Sync Read + 6 replies and Sync Write, with reads, writes,
-pings, bulk and fast reads, error statuses, retries after a lost reply, CRC
-damage, truncation, collisions and baud-rate garbage), then times:
+Builds streams from the protocol builders (``--streams``): ``pairs``, small
+read/status pairs (Read of Present Position, one ID after another);
+``loop``, a control loop (Sync Read of 6 IDs + 6 replies, then a Sync Write
+of Goal Position); ``mixed``, a realistic half-duplex mix (that loop with
+reads, writes, pings, bulk and fast reads, error statuses, retries after a
+lost reply, CRC damage, truncation, collisions and baud-rate garbage). Each
+opens with a ping of every ID, so items are named. On each it times:
 
 - parse only:   StreamParser events (what every mode pays)
 - summary:      parse + pairing + the --summary counters, as `--summary` runs (no entry dicts)
@@ -108,6 +111,50 @@ def realistic_stream(size: int, seed: int = 1) -> bytes:
             servo_id = rng.choice(IDS)
             out += encode(b.ping(servo_id)) + reply(servo_id, struct.pack("<HB", 1020, 52))
     return bytes(out[:size])
+
+
+def _ping_all(out: bytearray) -> None:
+    """A host's opening scan: a ping and its reply per ID (XM430-W350, model 1020), so items are named."""
+    for servo_id in IDS:
+        out += encode(b.ping(servo_id)) + encode_status(StatusPacket(servo_id, 0, struct.pack("<HB", 1020, 52)))
+
+
+def small_pairs_stream(size: int, seed: int = 2) -> bytes:
+    """The issue's first stream: small read/status pairs (Present Position, 4 bytes, one ID after another)."""
+    rng = random.Random(seed)
+    out = bytearray()
+    _ping_all(out)
+    position = {i: rng.randrange(0, 4096) for i in IDS}
+    while len(out) < size:
+        for servo_id in IDS:
+            position[servo_id] = (position[servo_id] + rng.randrange(-40, 41)) % 4096
+            out += encode(b.read(servo_id, 132, 4))
+            out += encode_status(StatusPacket(servo_id, 0, struct.pack("<i", position[servo_id])))
+    return bytes(out[:size])
+
+
+def control_loop_stream(size: int, seed: int = 3) -> bytes:
+    """The issue's second stream: a 1 Mbps control loop, Sync Read of Present Position from 6 IDs and Sync Write of Goal Position."""
+    rng = random.Random(seed)
+    out = bytearray()
+    _ping_all(out)
+    position = {i: rng.randrange(0, 4096) for i in IDS}
+    sync_read = encode(b.sync_read(132, 4, IDS))
+    while len(out) < size:
+        out += sync_read
+        for servo_id in IDS:
+            position[servo_id] = (position[servo_id] + rng.randrange(-40, 41)) % 4096
+            out += encode_status(StatusPacket(servo_id, 0, struct.pack("<i", position[servo_id])))
+        goals = {i: struct.pack("<i", (position[i] + rng.randrange(-200, 200)) % 4096) for i in IDS}
+        out += encode(b.sync_write(116, 4, goals))
+    return bytes(out[:size])
+
+
+STREAMS = {
+    "pairs": ("small read/status pairs", small_pairs_stream),
+    "loop": ("control loop (Sync Read of 6 + Sync Write)", control_loop_stream),
+    "mixed": ("realistic mixed stream", realistic_stream),
+}
 
 
 # ---------------------------------------------------------------- stages
@@ -300,7 +347,7 @@ def memory(sizes_mb: List[int], sample: bytes) -> None:
             os.remove(path)
 
 
-def cli(data: bytes) -> None:
+def cli(data: bytes, stream: str = "") -> None:
     """Wall time of `dxl frame decode` on a file of the stream, start-up included, output to a pipe."""
     with tempfile.TemporaryDirectory() as folder:
         path = os.path.join(folder, "capture.bin")
@@ -316,7 +363,7 @@ def cli(data: bytes) -> None:
             if done.returncode not in (0, 1):  # 1: the capture has damaged packets, as it should
                 raise SystemExit(f"dxl failed: {done.stderr.decode(errors='replace')}")
             rate = len(data) / took / 1e6
-            print(f"  dxl frame decode {label:<15} {took:6.2f} s wall  {rate:6.2f} MB/s  x{rate / TARGET_MB_S:5.2f} target")
+            print(f"  {stream}: dxl frame decode {label:<15} {took:6.2f} s wall  {rate:6.2f} MB/s  x{rate / TARGET_MB_S:5.2f} target")
 
 
 def main() -> None:
@@ -327,13 +374,10 @@ def main() -> None:
     parser.add_argument("--skip-memory", action="store_true")
     parser.add_argument("--pure-only", action="store_true", help="time only the pure-Python parser path")
     parser.add_argument("--cli", action="store_true", help="also time `dxl frame decode` itself on a file (wall, with start-up)")
+    parser.add_argument("--streams", default="pairs,loop,mixed", help=f"comma separated streams to time: {', '.join(STREAMS)}")
     parser.add_argument("--stages", default="", help="comma separated subset: parse,summary,entries,full,json,text,errors (none: memory only)")
     args = parser.parse_args()
 
-    started = time.perf_counter()
-    data = realistic_stream(int(args.mb * 1e6))
-    print(f"stream: {len(data) / 1e6:.1f} MB built in {time.perf_counter() - started:.1f} s; "
-          f"{parse_only(data[:1_000_000])} events in its first MB")
     wanted = {s.strip() for s in args.stages.split(",") if s.strip()}
     from dxlcli.ops import entry_json as writer
     from dxlcli.protocol import accel
@@ -343,18 +387,31 @@ def main() -> None:
     print(f"speed-ups: {accel.status()}")
     built = (accel.take_frames, writer.compact_json)
     paths = [("C", built), ("Python", (None, None))] if built[0] is not None and not args.pure_only else [("Python", (None, None))]
-    for name, function in STAGES:
-        if wanted and name.split()[0].lower() not in wanted:
-            continue
-        for path, (accel.take_frames, writer.compact_json) in paths:
-            seconds = timed(function, data, args.repeat)
-            rate = len(data) / seconds / 1e6
-            label = f"{name} ({path})"
-            print(f"  {label:<20} {seconds:6.2f} s  {rate:6.2f} MB/s  x{rate / BUS_MB_S:5.1f} bus  x{rate / TARGET_MB_S:5.2f} target")
-        accel.take_frames, writer.compact_json = built
-    if args.cli:
-        cli(data)
+    streams = [s.strip() for s in args.streams.split(",") if s.strip()]
+    unknown = [s for s in streams if s not in STREAMS]
+    if unknown:
+        raise SystemExit(f"unknown stream {unknown[0]!r}: choose from {', '.join(STREAMS)}")
+    data = b""
+    for stream in streams:
+        title, build = STREAMS[stream]
+        started = time.perf_counter()
+        data = build(int(args.mb * 1e6))
+        print(f"stream {stream}: {title}, {len(data) / 1e6:.1f} MB built in {time.perf_counter() - started:.1f} s; "
+              f"{parse_only(data[:1_000_000])} events in its first MB")
+        for name, function in STAGES:
+            if wanted and name.split()[0].lower() not in wanted:
+                continue
+            for path, (accel.take_frames, writer.compact_json) in paths:
+                seconds = timed(function, data, args.repeat)
+                rate = len(data) / seconds / 1e6
+                label = f"{stream}: {name} ({path})"
+                print(f"  {label:<28} {seconds:6.2f} s  {rate:6.2f} MB/s  x{rate / BUS_MB_S:5.1f} bus  x{rate / TARGET_MB_S:5.2f} target")
+            accel.take_frames, writer.compact_json = built
+        if args.cli:
+            cli(data, stream)
     if not args.skip_memory:
+        if streams[-1] != "mixed":
+            data = realistic_stream(int(args.mb * 1e6))
         print("memory (peak RSS of a child process decoding a file, streaming; json = entries built and serialised):")
         big = args.memory_mb
         memory([("summary", 2), ("summary", big), ("json", 2), ("json", max(2, big // 5))], data)

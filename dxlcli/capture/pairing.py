@@ -199,6 +199,7 @@ class RecordStream:
         self._index = 0
         self._open: Optional[_Exchange] = None
         self._held: List[Record] = []
+        self._held_extra = 0  # replies of the open exchange counted but not held (capture.counting)
         self._last: Optional[Tuple[bytes, bool, int]] = None  # (raw, failed, index) of the last instruction
         self._answers_writes = set()  # IDs seen answering a non-read instruction (Status Return Level 2)
         self._answers_writes1 = set()  # the same for 1.0 (a line that mixes the protocols has an ID 1 in each)
@@ -289,7 +290,7 @@ class RecordStream:
                 self._damaged1(record, event, out)
             elif self._open is not None:
                 self._held.append(record)
-                if len(self._held) >= self.hold_limit:
+                if len(self._held) + self._held_extra >= self.hold_limit:
                     self._close(out)
             else:
                 out.append(record)
@@ -381,7 +382,7 @@ class RecordStream:
             record.unsolicited = True
         if exchange is not None:
             self._held.append(record)
-            if len(self._held) >= self.hold_limit:
+            if len(self._held) + self._held_extra >= self.hold_limit:
                 self._close(out)
         else:
             out.append(record)
@@ -403,6 +404,7 @@ class RecordStream:
             self._last = (exchange.raw, exchange.failed, request.index)
         out.extend(self._held)
         self._held = []
+        self._held_extra = 0
 
 
 def record_batches(chunks: Iterable[Tuple[bytes, Optional[List[Tuple[int, float]]]]], max_length: int = CAPTURE_MAX_LENGTH,

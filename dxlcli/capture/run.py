@@ -77,6 +77,14 @@ class DecodeRun:
             if entry is not None:
                 yield entry
 
+    def count_chunks(self, chunks: Any, max_length: int, protocol: Any = 2, byte_s: Optional[float] = None) -> None:
+        """Count a whole capture of ``(bytes, marks)`` chunks (``counting_only`` runs): no record is made for
+        the common exchanges (capture.counting)."""
+        from dxlcli.capture.counting import count_chunks
+
+        self.seen += count_chunks(chunks, self.totals, max_length, protocol, byte_s)
+        self.clean = self.clean and self.totals.clean
+
     def summary(self) -> Optional[Dict[str, Any]]:
         return self.totals.document() if self.totals is not None else None
 

@@ -82,8 +82,11 @@ def decode_source(
     try:
         with relaxed_gc():
             byte_s = 10 / baud if baud else None
-            for entry in run.entries(iter_records(source.chunks, max_length, protocol, byte_s)):
-                write(entry)
+            if run.counting_only:
+                run.count_chunks(source.chunks, max_length, protocol, byte_s)
+            else:
+                for entry in run.entries(iter_records(source.chunks, max_length, protocol, byte_s)):
+                    write(entry)
     finally:
         source.close()
     if not run.seen:

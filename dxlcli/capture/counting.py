@@ -1,0 +1,211 @@
+"""--summary without records: the common exchanges counted straight from parser events.
+
+`dxl frame decode --summary` needs counters, not records. A
+``CountingStream`` is a ``RecordStream`` (capture.pairing) whose ``_push``
+counts the common events into a ``CaptureSummary`` itself, making no Record
+and no _Exchange for them:
+
+- a good 2.0 instruction: the replies it implies come from a small cache
+  keyed by its bytes (a control loop sends the same request every cycle),
+  and the open exchange is kept as a few plain values;
+- a good 2.0 status that is the reply next in order of that exchange.
+
+Anything else goes to the general path, RecordStream's own methods, after
+the open exchange has been handed to it as the Record and _Exchange it
+would have built: a damaged packet, skipped bytes, a reply out of order or
+answering nothing, a CRC Error status, a broadcast Ping, a 1.0 packet, or a
+capture with times (latency needs the records). The records it makes are
+counted by ``CaptureSummary.add_all``. So the document is the general
+path's, count for count (tests/capture/test_counting.py compares them on the
+hostile-stream fuzzers and the reference captures). Imports protocol and
+capture.
+"""
+
+from __future__ import annotations
+
+from typing import Any, Dict, List, Optional, Tuple
+
+from dxlcli.capture.pairing import _ANY, _READS, CAPTURE_MAX_LENGTH, HOLD_LIMIT, CRC_ERROR, _Exchange, Record, RecordStream, expected_replies
+from dxlcli.capture.protocols import Protocol, may_mix
+from dxlcli.capture.summary import CaptureSummary
+from dxlcli.protocol import Frame, InstructionPacket, StatusPacket
+
+SHAPE_LIMIT = 4096  # requests whose replies are cached (a Sync Write's bytes change every cycle: past this, not kept)
+_new = object.__new__
+# the open exchange while it is counted here: (request frame, its index, whether it retries the last one,
+# the IDs it expects in order, how many have answered, whether it is a read); None when there is none
+_Open = Optional[Tuple[Frame, int, bool, Tuple[int, ...], int, bool]]
+
+
+class CountingStream(RecordStream):
+    """Bytes in, counts out: ``feed``/``expire``/``close`` return no records, ``totals`` holds the counts."""
+
+    def __init__(self, totals: CaptureSummary, max_length: int = CAPTURE_MAX_LENGTH, protocol: Protocol = 2,
+                 byte_s: Optional[float] = None, hold_limit: int = HOLD_LIMIT) -> None:
+        super().__init__(max_length, hold_limit, protocol, byte_s)
+        self.totals = totals
+        self.count = 0  # records counted (events taken)
+        self._shapes: Dict[bytes, Tuple[int, Tuple[int, ...], bool]] = {}  # request bytes -> (ID, replies, is a read)
+        self._fast: _Open = None
+        self._sent_fast: Dict[int, int] = {}  # ID << 8 | instruction -> instructions, until merged
+        self._status_fast: Dict[int, int] = {}  # ID << 8 | error -> statuses answering in order, until merged
+
+    # ------------------------------------------------------------ input
+    def expire(self) -> List[Record]:
+        self._finish()
+        self._count(super().expire())
+        self._merge()
+        return []
+
+    def close(self) -> List[Record]:
+        self._push(self.parser.close())
+        return self.expire()
+
+    # ------------------------------------------------------------ counting
+    def _push(self, events: List[Any]) -> List[Record]:
+        if self.timeline is not None or may_mix(self.parser):
+            self._hand_over()
+            self._count(RecordStream._push(self, events))
+            return []
+        general: List[Record] = []  # records the general path made, counted below
+        sent, status, shapes = self._sent_fast, self._status_fast, self._shapes
+        answers_writes = self._answers_writes
+        fast = self._fast
+        if fast is not None:
+            request, request_index, retry, expected, answered, is_read = fast
+        else:
+            request = None
+            request_index, retry, expected, answered, is_read = 0, False, (), 0, False
+        index, last, size, taken = self._index, self._last, 0, 0
+        for event in events:
+            if event.__class__ is Frame:
+                packet = event.packet
+                cls = packet.__class__
+                if cls is StatusPacket:
+                    if (request is not None and answered < len(expected) and expected[answered] == packet.servo_id
+                            and packet.error & 0x7F != CRC_ERROR):
+                        key = packet.servo_id << 8 | packet.error
+                        status[key] = status.get(key, 0) + 1
+                        size += len(event.raw)
+                        index += 1
+                        taken += 1
+                        answered += 1
+                        if not is_read:
+                            answers_writes.add(packet.servo_id)
+                        if answered == len(expected):  # every reply in: the exchange closes
+                            key = request.packet.servo_id << 8 | request.packet.instruction
+                            sent[key] = sent.get(key, 0) + 1
+                            if retry:
+                                self.totals._retries[request.packet.servo_id] += 1
+                            last = (request.raw, False, request_index)
+                            size += len(request.raw)
+                            taken += 1
+                            request = None
+                        continue
+                elif cls is InstructionPacket:
+                    raw = event.raw
+                    shape = shapes.get(raw)
+                    if shape is None:
+                        replies = tuple(expected_replies(event))
+                        shape = (packet.servo_id, replies, packet.instruction in _READS)
+                        if len(shapes) < SHAPE_LIMIT:
+                            shapes[raw] = shape
+                    if not shape[1] or shape[1][0] != _ANY:  # a broadcast Ping: the general path (any ID may answer)
+                        if request is not None:
+                            last = self._close_fast(request, request_index, retry, expected, answered, is_read)
+                            request = None
+                        elif self._open is not None:
+                            self._close(general)
+                            last = self._last
+                        retry = last is not None and last[1] and last[0] == raw
+                        if shape[1]:  # counted when it closes (or by the general path, if it is handed over)
+                            request, request_index, expected, answered, is_read = event, index, shape[1], 0, shape[2]
+                        else:  # nothing to wait for: counted now
+                            size += len(raw)
+                            taken += 1
+                            key = packet.servo_id << 8 | packet.instruction
+                            sent[key] = sent.get(key, 0) + 1
+                            if retry:
+                                self.totals._retries[packet.servo_id] += 1
+                            last = (raw, False, index)
+                        index += 1
+                        continue
+            # anything else: the general path, with the open exchange handed over as it would have built it
+            self._index, self._last = index, last
+            if request is not None:
+                self._open_general(request, request_index, retry, expected, answered, is_read)
+                request = None
+            general += RecordStream._push(self, [event])
+            index, last = self._index, self._last
+        self._index, self._last = index, last
+        self._fast = (request, request_index, retry, expected, answered, is_read) if request is not None else None
+        self.totals.bytes += size
+        self.count += taken
+        self._count(general)
+        return []
+
+    def _close_fast(self, request: Frame, request_index: int, retry: bool, expected: Tuple[int, ...], answered: int,
+                    is_read: bool) -> Tuple[bytes, bool, int]:
+        """Close the exchange counted here before all its replies came (as RecordStream._close): the new ``_last``."""
+        packet = request.packet
+        key = packet.servo_id << 8 | packet.instruction
+        self._sent_fast[key] = self._sent_fast.get(key, 0) + 1
+        totals = self.totals
+        totals.bytes += len(request.raw)
+        self.count += 1
+        if retry:
+            totals._retries[packet.servo_id] += 1
+        answers_writes = self._answers_writes
+        failed = False
+        for servo_id in expected[answered:]:
+            if is_read or servo_id in answers_writes:
+                totals._missing[servo_id] += 1
+                failed = True
+        return (request.raw, failed, request_index)
+
+    def _open_general(self, request: Frame, request_index: int, retry: bool, expected: Tuple[int, ...], answered: int,
+                      is_read: bool) -> None:
+        """The exchange counted here as RecordStream would hold it: its Record and _Exchange, the replies already counted."""
+        record = _new(Record)
+        record.index, record.event, record.time = request_index, request, None
+        record.replies, record.missing = [], []
+        if retry:
+            record.retry_of = self._last[2]
+        self._open = _Exchange(record, list(expected[answered:]), True, None, request.raw, is_read)
+        self._held = [record]
+        self._held_extra = answered  # replies counted here, held there: they count towards the hold limit
+
+    def _hand_over(self) -> None:
+        fast, self._fast = self._fast, None
+        if fast is not None:
+            self._open_general(*fast)
+
+    def _finish(self) -> None:
+        """The line went quiet or the stream ended: close the exchange counted here."""
+        fast, self._fast = self._fast, None
+        if fast is not None:
+            self._last = self._close_fast(*fast)
+
+    def _count(self, records: List[Record]) -> None:
+        if records:
+            self.count += self.totals.add_all(records)
+
+    def _merge(self) -> None:
+        """Hand the counts kept here by small integer keys to the summary's own counters."""
+        sent, status = self.totals._sent, self.totals._status
+        for key, count in self._sent_fast.items():
+            sent[(key >> 8, key & 0xFF)] += count
+        for key, count in self._status_fast.items():
+            status[(key >> 8, key & 0xFF, False)] += count
+        self._sent_fast.clear()
+        self._status_fast.clear()
+
+
+def count_chunks(chunks: Any, totals: CaptureSummary, max_length: int = CAPTURE_MAX_LENGTH, protocol: Protocol = 2,
+                 byte_s: Optional[float] = None) -> int:
+    """Count a whole capture given as ``(bytes, marks)`` chunks into ``totals``; return how many records it held."""
+    stream = CountingStream(totals, max_length, protocol, byte_s)
+    for data, marks in chunks:
+        stream.feed(data, marks)
+    stream.close()
+    return stream.count
