@@ -11,12 +11,13 @@ lost reply, CRC damage, truncation, collisions and baud-rate garbage). Each
 opens with a ping of every ID, so items are named. On each it times:
 
 - parse only:   StreamParser events (what every mode pays)
-- summary:      parse + pairing + the --summary counters, as `--summary` runs (no entry dicts)
-- entries:      parse + pairing + a JSON-ready dict per packet, items named as
-                `frame decode` names them (models learnt from the stream's ping replies)
-- full JSON:    entries written as --format jsonl writes them (ops.entry_json)
-- json list:    entries written by --json's EntryWriter (a list, one object a line)
-- text:         entries written as the default text blocks (EntryWriter "text")
+- summary:      --summary, as `frame decode` runs it (counters only, no entry dicts)
+- entries:      parse + pairing + a JSON-ready dict per packet (the general path,
+                which filters and the compact view take), items named as `frame decode`
+                names them (models learnt from the stream's ping replies)
+- full JSON:    --format jsonl, as `frame decode` writes it (its decode_source and writer)
+- json list:    --json (a list, one object a line), the same way
+- text:         the default text blocks, the same way
 - errors only:  --errors-only --format jsonl: a filter that drops most packets
 
 and prints MB/s (CPU time, best of --repeat) and the ratios against 1.05 MB/s,
@@ -178,15 +179,31 @@ def parse_only(data: bytes) -> int:
     return count + len(parser.close())
 
 
-def summary(data: bytes) -> int:
-    """As `dxl frame decode --summary` runs: a counting-only DecodeRun."""
-    from dxlcli.capture import iter_records
-    from dxlcli.capture.run import DecodeRun
+def _decoded(data: bytes, mode: str, summary: bool = False, errors: bool = False) -> int:
+    """What `dxl frame decode` does with a capture, output into a counting sink: its own decode_source and writer."""
+    import inspect
 
-    run = DecodeRun(summary=True, show=False)
-    for _ in run.entries(iter_records(((c, None) for c in chunks(data)))):
-        pass
-    return run.summary()["packets"]
+    from dxlcli.capture.filters import EntryFilter
+    from dxlcli.cli.cmd_frame import entry_writer
+    from dxlcli.ops.frame_decode import CaptureSource, decode_source
+    from dxlcli.ops.naming import stream_namer
+
+    namer = stream_namer()
+    writer = entry_writer(mode)
+    writer.out = sink = _Sink()
+    source = CaptureSource(((c, None) for c in chunks(data)), "bench")
+    extra = {"texts": writer} if "texts" in inspect.signature(decode_source).parameters else {}  # older code: per entry
+    selected = EntryFilter(errors_only=True, namer=namer) if errors else None
+    run = decode_source(source, writer.write, namer, selected, summary=summary, **extra)
+    if summary:
+        return run.summary()["packets"]
+    writer.close()
+    return sink.size
+
+
+def summary(data: bytes) -> int:
+    """As `dxl frame decode --summary` runs: counting only, no entry built."""
+    return _decoded(data, "jsonl", summary=True)
 
 
 def _entries(data: bytes):
@@ -197,19 +214,11 @@ def _entries(data: bytes):
 
 
 def entries(data: bytes) -> int:
+    """An entry dict per packet (the general path, as filters and the compact view take them)."""
     count = 0
     for _ in _entries(data):
         count += 1
     return count
-
-
-def full_json(data: bytes) -> int:
-    from dxlcli.ops.entry_json import entry_json
-
-    size = 0
-    for entry in _entries(data):
-        size += len(entry_json(entry) + "\n")
-    return size
 
 
 class _Sink:
@@ -225,38 +234,24 @@ class _Sink:
         pass
 
 
-def _written(mode: str, entries) -> int:
-    """What the real EntryWriter writes in ``mode``, into a counting sink."""
-    from dxlcli.cli.render import EntryWriter
-
-    writer = EntryWriter(mode)
-    writer.out = sink = _Sink()
-    for entry in entries:
-        writer.write(entry)
-    writer.close()
-    return sink.size
+def full_json(data: bytes) -> int:
+    """--format jsonl, as `frame decode` writes it."""
+    return _decoded(data, "jsonl")
 
 
 def json_list(data: bytes) -> int:
     """What --json writes: one compact object a line in a list."""
-    return _written("json", _entries(data))
+    return _decoded(data, "json")
 
 
 def text(data: bytes) -> int:
     """What `frame decode` prints by default: a block of lines per packet."""
-    return _written("text", _entries(data))
+    return _decoded(data, "text")
 
 
 def errors_only(data: bytes) -> int:
     """--errors-only --format jsonl: records a filter drops cost less than the entries it keeps."""
-    from dxlcli.capture import iter_records
-    from dxlcli.capture.filters import EntryFilter
-    from dxlcli.capture.run import DecodeRun
-    from dxlcli.ops.naming import stream_namer
-
-    namer = stream_namer()
-    run = DecodeRun(namer, EntryFilter(errors_only=True, namer=namer))
-    return _written("jsonl", run.entries(iter_records(((c, None) for c in chunks(data)))))
+    return _decoded(data, "jsonl", errors=True)
 
 
 STAGES: List[tuple] = [

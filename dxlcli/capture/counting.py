@@ -6,7 +6,8 @@ counts the common events into a ``CaptureSummary`` itself, making no Record
 and no _Exchange for them:
 
 - a good 2.0 instruction: the replies it implies come from a small cache
-  keyed by its bytes (a control loop sends the same request every cycle),
+  keyed by its bytes (RecordStream.request_shape: a control loop sends the
+  same request every cycle),
   and the open exchange is kept as a few plain values;
 - a good 2.0 status that is the reply next in order of that exchange.
 
@@ -25,12 +26,11 @@ from __future__ import annotations
 
 from typing import Any, Dict, List, Optional, Tuple
 
-from dxlcli.capture.pairing import _ANY, _READS, CAPTURE_MAX_LENGTH, HOLD_LIMIT, CRC_ERROR, _Exchange, Record, RecordStream, expected_replies
+from dxlcli.capture.pairing import _ANY, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, _Exchange, Record, RecordStream
 from dxlcli.capture.protocols import Protocol, may_mix
 from dxlcli.capture.summary import CaptureSummary
 from dxlcli.protocol import Frame, InstructionPacket, StatusPacket
 
-SHAPE_LIMIT = 4096  # requests whose replies are cached (a Sync Write's bytes change every cycle: past this, not kept)
 _new = object.__new__
 # the open exchange while it is counted here: (request frame, its index, whether it retries the last one,
 # the IDs it expects in order, how many have answered, whether it is a read); None when there is none
@@ -45,7 +45,6 @@ class CountingStream(RecordStream):
         super().__init__(max_length, hold_limit, protocol, byte_s)
         self.totals = totals
         self.count = 0  # records counted (events taken)
-        self._shapes: Dict[bytes, Tuple[int, Tuple[int, ...], bool]] = {}  # request bytes -> (ID, replies, is a read)
         self._fast: _Open = None
         self._sent_fast: Dict[int, int] = {}  # ID << 8 | instruction -> instructions, until merged
         self._status_fast: Dict[int, int] = {}  # ID << 8 | error -> statuses answering in order, until merged
@@ -106,10 +105,7 @@ class CountingStream(RecordStream):
                     raw = event.raw
                     shape = shapes.get(raw)
                     if shape is None:
-                        replies = tuple(expected_replies(event))
-                        shape = (packet.servo_id, replies, packet.instruction in _READS)
-                        if len(shapes) < SHAPE_LIMIT:
-                            shapes[raw] = shape
+                        shape = self.request_shape(event)
                     if not shape[1] or shape[1][0] != _ANY:  # a broadcast Ping: the general path (any ID may answer)
                         if request is not None:
                             last = self._close_fast(request, request_index, retry, expected, answered, is_read)

@@ -192,6 +192,8 @@ def _decorate(packet: Packet, fields: Dict[str, Any], request: Optional[Instruct
 
 _READ_CODES = (Instruction.READ, Instruction.SYNC_READ, Instruction.BULK_READ)
 _layout: List[Any] = [None, None]  # [request, {servo_id: (address, length)} or None]: the last request read
+_LAYOUTS: Dict[Tuple[int, int, bytes], Optional[Dict[int, Tuple[int, int]]]] = {}  # by the request's shape: a loop repeats it
+_LAYOUTS_LIMIT = 4096
 _ERROR_TEXTS: Dict[int, str] = {}
 
 
@@ -203,18 +205,24 @@ def _error_text(error: int) -> str:
 
 
 def _read_layout(request: InstructionPacket) -> Optional[Dict[int, Tuple[int, int]]]:
-    """Where each ID's data comes from in a (good) read request; decoded once per exchange."""
+    """Where each ID's data comes from in a (good) read request; decoded once per request shape."""
     if _layout[0] is request:
         return _layout[1]
-    fields, problem = decode_fields(request)
-    layout = None
-    if problem is None:
-        if request.instruction == _READ:
-            layout = {request.servo_id: (fields["address"], fields["length"])}
-        elif request.instruction == _SYNC_READ:
-            layout = {i: (fields["address"], fields["length"]) for i in fields["ids"]}
-        else:
-            layout = {r["id"]: (r["address"], r["length"]) for r in fields["reads"]}
+    key = (request.instruction, request.servo_id, request.params)
+    layout = _LAYOUTS.get(key, False)
+    if layout is False:
+        fields, problem = decode_fields(request)
+        layout = None
+        if problem is None:
+            if request.instruction == _READ:
+                layout = {request.servo_id: (fields["address"], fields["length"])}
+            elif request.instruction == _SYNC_READ:
+                layout = {i: (fields["address"], fields["length"]) for i in fields["ids"]}
+            else:
+                layout = {r["id"]: (r["address"], r["length"]) for r in fields["reads"]}
+        if len(_LAYOUTS) >= _LAYOUTS_LIMIT:
+            _LAYOUTS.clear()
+        _LAYOUTS[key] = layout
     _layout[0], _layout[1] = request, layout
     return layout
 

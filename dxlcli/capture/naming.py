@@ -39,6 +39,7 @@ class StreamNamer:
         self._found: Dict[Any, Optional[Item]] = {}  # (table, item name) -> the item, or None
         self._namer1: Optional["StreamNamer"] = None
         self._parent: Optional["StreamNamer"] = None
+        self.version = 0  # bumped when a model is learnt: what names a span may change (capture.shapes keys on it)
 
     def protocol1(self) -> "StreamNamer":
         """The namer of the 1.0 packets: 1.0 models only, its own IDs, the same caches."""
@@ -50,6 +51,7 @@ class StreamNamer:
             namer._default1, namer._by_id1 = None, {}
             namer._spans, namer._found = self._spans, self._found
             namer._namer1, namer._parent = None, self
+            namer.version = 0
             self._namer1 = namer
         return self._namer1
 
@@ -71,8 +73,9 @@ class StreamNamer:
 
     def learn(self, servo_id: int, model_number: int) -> None:
         table = get_registry().by_number(model_number)
-        if table is not None:
+        if table is not None and self.by_id.get(servo_id) is not table:
             self.by_id[servo_id] = table
+            self.version += 1
 
     def table_for(self, servo_id: int) -> Optional[ControlTable]:
         return self.by_id.get(servo_id, self.default)

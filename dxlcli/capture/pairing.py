@@ -35,7 +35,7 @@ from __future__ import annotations
 
 from collections import deque
 from itertools import chain
-from typing import Deque, Iterable, Iterator, List, Optional, Sequence, Tuple
+from typing import Deque, Dict, Iterable, Iterator, List, Optional, Sequence, Tuple
 
 from dxlcli.capture.protocols import Protocol, make_parser, may_mix
 from dxlcli.protocol import BROADCAST_ID, INSTRUCTIONS, MAX_ID, BadFrame, Event, Frame, Instruction, Reply, StatusPacket
@@ -50,6 +50,7 @@ from dxlcli.protocol.protocol1 import InstructionPacket1, StatusPacket1
 # as its length: with 65535 the parser would wait for 64 KB (seconds, live) and CRC them.
 CAPTURE_MAX_LENGTH = 1024
 HOLD_LIMIT = 4096
+SHAPE_LIMIT = 4096  # requests whose implied replies are kept (a Sync Write's bytes change every cycle: past this, dropped)
 _new = object.__new__
 CRC_ERROR = 0x03  # status error number: the servo saw a bad CRC
 _READS = {code for code, info in INSTRUCTIONS.items() if info.is_read} | {Instruction.PING}
@@ -203,6 +204,7 @@ class RecordStream:
         self._last: Optional[Tuple[bytes, bool, int]] = None  # (raw, failed, index) of the last instruction
         self._answers_writes = set()  # IDs seen answering a non-read instruction (Status Return Level 2)
         self._answers_writes1 = set()  # the same for 1.0 (a line that mixes the protocols has an ID 1 in each)
+        self._shapes: Dict[bytes, Tuple[int, Tuple[int, ...], bool, int]] = {}  # request bytes -> request_shape
 
     # ------------------------------------------------------------ input
     def feed(self, data: bytes, marks: Optional[List[Tuple[int, float]]] = None) -> List[Record]:
@@ -310,18 +312,29 @@ class RecordStream:
             record.retry_of = last[2]
         record.replies = []
         record.missing = []
-        expected = expected_replies(frame)
-        if not expected:
+        shape = self._shapes.get(raw)
+        if shape is None:
+            shape = self.request_shape(frame)
+        if not shape[1]:
             self._last = (raw, False, record.index)
             out.append(record)
             return
-        code = frame.packet.instruction
         end_time = self._end_time(frame) if self.timeline is not None else None
-        if frame.packet.__class__ is InstructionPacket1:
-            self._open = _Exchange(record, expected, True, end_time, raw, code in _READS_1, 1)
-        else:
-            self._open = _Exchange(record, expected, True, end_time, raw, code in _READS)
+        self._open = _Exchange(record, list(shape[1]), True, end_time, raw, shape[2], shape[3])
         self._held = [record]
+
+    def request_shape(self, frame: Frame) -> Tuple[int, Tuple[int, ...], bool, int]:
+        """``(ID, the IDs whose replies it implies in order, whether it is a read, protocol)`` of a request,
+        kept by its bytes (a control loop sends the same request every cycle; a bounded cache)."""
+        packet = frame.packet
+        if packet.__class__ is InstructionPacket1:
+            shape = (packet.servo_id, tuple(expected_replies(frame)), packet.instruction in _READS_1, 1)
+        else:
+            shape = (packet.servo_id, tuple(expected_replies(frame)), packet.instruction in _READS, 2)
+        if len(self._shapes) >= SHAPE_LIMIT:
+            self._shapes.clear()
+        self._shapes[frame.raw] = shape
+        return shape
 
     def _damaged_instruction(self, record: Record, bad: BadFrame, out: List[Record], protocol: int = 2) -> None:
         if self._open is not None:

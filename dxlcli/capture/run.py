@@ -6,7 +6,7 @@ from (a file, hex words, a live port). Imports capture only.
 
 from __future__ import annotations
 
-from typing import Any, Dict, Iterable, Optional
+from typing import Any, Dict, Iterable, List, Optional
 
 from dxlcli.capture.decode import Entry, entry_is_clean, record_entry
 from dxlcli.capture.filters import EntryFilter
@@ -84,6 +84,19 @@ class DecodeRun:
 
         self.seen += count_chunks(chunks, self.totals, max_length, protocol, byte_s)
         self.clean = self.clean and self.totals.clean
+
+    def write_batches(self, batches: Iterable[List[Record]], writer: Any) -> None:
+        """Every record shown, a batch at a time, to ``writer`` (``entry_text``, ``write_texts``, ``mode``): the
+        repeated shapes from templates (capture.shapes), the rest by the writer's own ``entry_text``."""
+        from dxlcli.capture.shapes import ShapeRenderer
+
+        shapes = ShapeRenderer(writer.entry_text, writer.mode != "text", self.namer, self.units)
+        for records in batches:
+            texts, clean = shapes.texts(records)
+            self.seen += len(records)
+            if self.clean and not clean:
+                self.clean = False
+            writer.write_texts(texts)
 
     def summary(self) -> Optional[Dict[str, Any]]:
         return self.totals.document() if self.totals is not None else None

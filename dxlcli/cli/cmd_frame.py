@@ -154,13 +154,10 @@ def entry_writer(mode: str, flush: bool = False, view: str = "detail") -> Any:
         return CompactWriter(flush=flush)
 
     class Writer(render.EntryWriter):
-        def write(self, entry: Dict[str, Any]) -> None:
+        def entry_text(self, entry: Dict[str, Any]) -> str:
             if self.mode != "text" or entry.get("protocol") != 1:
-                return super().write(entry)
-            self.out.write(("\n" if self.count else "") + "\n".join(_protocol1_lines(entry)) + "\n")
-            self.count += 1
-            if self.flush:
-                self.out.flush()
+                return super().entry_text(entry)
+            return "\n".join(_protocol1_lines(entry)) + "\n"
 
     return Writer(mode, flush=flush)
 
@@ -304,7 +301,8 @@ def decode_command(
     for text in source.notes:
         render.note(text)
     writer = entry_writer("jsonl" if jsonl else "json" if as_json else "text", view=view)
-    run = decode_source(source, writer.write, namer, selected, units, summary, max_length, reading, capture_baud)
+    run = decode_source(source, writer.write, namer, selected, units, summary, max_length, reading, capture_baud,
+                        texts=writer if isinstance(writer, render.EntryWriter) else None)
     if summary:
         (render.emit_json_line if jsonl else render.emit_json if as_json else summary_text)(run.summary())
     else:

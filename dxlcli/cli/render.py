@@ -513,15 +513,27 @@ class EntryWriter:
 
         self._dumps = entry_json
 
+    def entry_text(self, entry: Dict[str, Any]) -> str:
+        """One entry as this writer writes it, without what separates entries: a JSON object, or a text block."""
+        if self.mode == "text":
+            return "\n".join(frame_entry_lines(entry)) + "\n"
+        return self._dumps(entry)
+
     def write(self, entry: Dict[str, Any]) -> None:
+        self.write_texts([self.entry_text(entry)])
+
+    def write_texts(self, texts: List[str]) -> None:
+        """Entries already rendered by ``entry_text`` (or from its templates: capture.shapes), written in one go."""
+        if not texts:
+            return
         out = self.out
         if self.mode == "jsonl":
-            out.write(self._dumps(entry) + "\n")
+            out.write("\n".join(texts) + "\n")
         elif self.mode == "json":
-            out.write(("[\n" if not self.count else ",\n") + self._dumps(entry))
+            out.write(("[\n" if not self.count else ",\n") + ",\n".join(texts))
         else:
-            out.write(("\n" if self.count else "") + "\n".join(frame_entry_lines(entry)) + "\n")
-        self.count += 1
+            out.write(("\n" if self.count else "") + "\n".join(texts))
+        self.count += len(texts)
         if self.flush:
             out.flush()
 

@@ -15,7 +15,7 @@ from typing import Any, Callable, Optional, Sequence, Union
 from dxlcli.capture.decode import Chunks, Entry
 from dxlcli.capture.filters import EntryFilter
 from dxlcli.capture.naming import StreamNamer
-from dxlcli.capture.pairing import CAPTURE_MAX_LENGTH, iter_records
+from dxlcli.capture.pairing import CAPTURE_MAX_LENGTH, iter_records, record_batches
 from dxlcli.capture.run import DecodeRun
 from dxlcli.errors import InputError
 from dxlcli.ops.capture_io import argument_chunks, open_capture_file, relaxed_gc
@@ -65,12 +65,17 @@ def decode_source(
     max_length: int = CAPTURE_MAX_LENGTH,
     protocol: Union[int, str] = 2,
     baud: Optional[int] = None,
+    texts: Any = None,
 ) -> DecodeRun:
     """Decode ``source`` (closed after), each selected entry to ``write`` (none with ``summary``: counted only).
 
     ``protocol``: 2 (the 2.0 parser), 1 (the 1.0 parser) or "auto" (see capture.protocols).
     ``baud``: the capture's rate, when known: a request whose last byte the capture times on its own, with no
     duration, ends 10 bits after that byte's start (capture.pairing; the reply latency is counted from there).
+
+    ``texts``: a writer with ``entry_text(entry)``, ``write_texts(texts)`` and ``mode`` (cli.render.EntryWriter).
+    When nothing is filtered, records go to it in batches, the common shapes written from templates
+    (capture.shapes), every other one as ``entry_text`` writes it: the same text, faster.
 
     The run returned holds the summary, whether every shown packet was clean,
     and whether --item could be looked up at all.
@@ -84,6 +89,8 @@ def decode_source(
             byte_s = 10 / baud if baud else None
             if run.counting_only:
                 run.count_chunks(source.chunks, max_length, protocol, byte_s)
+            elif texts is not None and run.show and not run.selected.active and run.totals is None:
+                run.write_batches(record_batches(source.chunks, max_length, protocol, byte_s), texts)
             else:
                 for entry in run.entries(iter_records(source.chunks, max_length, protocol, byte_s)):
                     write(entry)

@@ -1,0 +1,482 @@
+"""Output of repeated packet shapes from cached templates: `frame decode` text and JSON at many times bus speed.
+
+A control loop sends the same request every cycle and gets the same kinds
+of reply: only offsets, indices and values change. So the output of such a
+packet is a template, built once per shape, with slots for what changes:
+
+- a request (any good 2.0 instruction but Sync Write) is its bytes: its
+  entry changes only in offset, time, index and the replies it got;
+- a reply to a read (Read, Sync Read, Bulk Read) of 1-8 bytes is its ID,
+  error byte, size, the span asked, stuffing: its values change;
+- a Sync Write is its address, length and IDs: each write's value changes.
+
+A shape's key also holds the namer's version (a model learnt from a ping
+reply renames items), whether the record has a time and a latency, and
+anything else that changes the output's form (a signed value shown beside
+its raw value). A template is made from the general path's own output: the
+record's entry (capture.decode.record_entry) is rendered once with markers in
+place of the values that change, by the very function that renders every
+other entry (``render``, given by the writer), and the markers become slots.
+Before a template is kept it must give, for the record it was made from,
+the text the general path gives; else the shape is left to the general path.
+Every other record (skipped bytes, bad CRC, a retry, missing replies, a 1.0
+packet, a ping reply, which teaches the namer) takes the general path.
+tests/capture/test_shapes.py holds the outputs equal, byte for byte.
+Imports protocol and capture.
+"""
+
+from __future__ import annotations
+
+import re
+from json.encoder import encode_basestring_ascii
+from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
+
+from dxlcli.capture.decode import Entry, _read_layout, entry_is_clean, record_entry
+from dxlcli.capture.pairing import Record
+from dxlcli.protocol import Frame, Instruction, InstructionPacket, StatusPacket
+
+SHAPE_LIMIT = 4096  # shapes kept; past it the cache starts over (a stream of ever new shapes gains nothing from it)
+_SYNC_WRITE = int(Instruction.SYNC_WRITE)
+_READ_CODES = frozenset(int(code) for code in (Instruction.READ, Instruction.SYNC_READ, Instruction.BULK_READ))
+_JSON_WHOLE = re.compile(r'"\\u0000([^\\]+)\\u0000"')  # a marker that is a whole JSON value (quotes included)
+_JSON_INNER = re.compile(r"\\u0000([^\\]+)\\u0000")  # a marker inside a JSON string
+_MARK = re.compile("\x00([^\x00]+)\x00")  # a marker in text
+_SPEC = re.compile(r"^(?P<name>[a-z_0-9]+)(?:\*(?P<times>\d+))?(?:\[(?P<start>-?\d*):(?P<stop>-?\d*)\])?(?::(?P<format>.*))?$")
+
+
+class _Marker(str):
+    """A value's stand-in while a template is rendered: what the renderer does to it is written into it.
+
+    ``f"{m:.3f}"``, ``m * 1000`` and ``m[-5:]`` give markers that say so, so a
+    slot knows how the renderer shows its value ("latency*1000:.3f").
+    """
+
+    def __new__(cls, spec: str) -> "_Marker":
+        marker = super().__new__(cls, f"\x00{spec}\x00")
+        marker.spec = spec
+        return marker
+
+    def __format__(self, format_spec: str) -> str:
+        return f"\x00{self.spec}:{format_spec}\x00" if format_spec else str.__str__(self)
+
+    def __mul__(self, times: Any) -> "_Marker":
+        return _Marker(f"{self.spec}*{int(times)}")
+
+    def __getitem__(self, index: Any) -> "_Marker":
+        if isinstance(index, slice) and index.step is None:
+            start = "" if index.start is None else index.start
+            stop = "" if index.stop is None else index.stop
+            return _Marker(f"{self.spec}[{start}:{stop}]")
+        return NotImplemented  # nothing else is done to a value: such a template fails its check
+
+    def __eq__(self, other: Any) -> bool:  # a marker equals only itself (the renderer compares item_value with value)
+        return isinstance(other, _Marker) and other.spec == self.spec
+
+    __hash__ = str.__hash__
+
+
+class _Template:
+    """An entry's text with slots, and where each slot's text comes from: a record's values (a tuple, in the
+    order of its kind's names) as they are, or shaped by a function (its result appended to the values).
+
+    The text is built by one f-string made for the template: it copies the literal parts and formats the
+    values in one step, with no format to parse per record (a %-format of 450 characters took 3x as long).
+    The f-string's source is the literal parts through repr(), so no text of the template is ever code.
+    """
+
+    __slots__ = ("build", "derived", "clean")
+
+    def __init__(self, literals: Sequence[str], sources: Sequence[Any], names: Sequence[str], clean: bool) -> None:
+        self.clean = clean
+        self.derived = tuple(source for source in sources if callable(source))
+        code, derived_at = [], len(names)
+        for at, literal in enumerate(literals):
+            code.append(literal.replace("{", "{{").replace("}", "}}"))
+            if at < len(sources):
+                source = sources[at]
+                if callable(source):
+                    source, derived_at = derived_at, derived_at + 1
+                code.append(f"{{v[{source}]}}")
+        self.build = eval("lambda v: f" + repr("".join(code)), {"__builtins__": {}})  # noqa: S307 (literals via repr)
+
+    def fill(self, values: tuple) -> str:
+        derived = self.derived
+        if derived:
+            values = values + ((derived[0](values),) if len(derived) == 1 else tuple([shape(values) for shape in derived]))
+        return self.build(values)
+
+
+# names of the values a record of each kind gives, in the order _values gives them
+_REPLY = ("offset", "time", "params", "raw", "value", "item_value", "unit_value", "shown", "reply_to", "latency", "index")
+_REQUEST = ("offset", "time", "index", "replies")
+_WRITE_BASE = ("offset", "time", "params", "raw", "index")
+_WRITE_EACH = ("data", "value", "item_value", "unit_value", "shown")  # per write of a Sync Write: data0, value0, ...
+_LISTS = {"replies"}
+_HEX = {"params", "raw", "data"}  # hex text: never needs escaping in JSON
+_NUMBERS = {"offset", "time", "value", "item_value", "unit_value", "reply_to", "latency", "index"}
+_WRITE_NAMES: Dict[int, Tuple[str, ...]] = {}
+
+
+def _write_names(count: int) -> Tuple[str, ...]:
+    names = _WRITE_NAMES.get(count)
+    if names is None:
+        names = _WRITE_NAMES[count] = _WRITE_BASE + tuple(f"{name}{i}" for i in range(count) for name in _WRITE_EACH)
+    return names
+
+
+def _base(name: str) -> str:
+    """"value3" -> "value": what kind of value a name holds."""
+    return name.rstrip("0123456789")
+
+
+def _source(spec: str, names: Sequence[str], where: str, plain: Sequence[str]) -> Any:
+    """Where a slot's text comes from: an index into the values (used as they are: ``%s`` writes numbers as
+    json and str do), or a function of the values; ``where``: text, json (a whole value) or in_string."""
+    match = _SPEC.match(spec)
+    if match is None or match["name"] not in names:
+        raise ValueError(f"unknown marker {spec!r}")
+    name = match["name"]
+    at = names.index(name)
+    kind = _base(name)
+    times = int(match["times"]) if match["times"] else None
+    cut = None
+    if match["start"] is not None:
+        cut = slice(int(match["start"]) if match["start"] else None, int(match["stop"]) if match["stop"] else None)
+    spec_format = match["format"]
+    if where != "text" and (times or cut or spec_format):
+        raise ValueError(f"JSON writes a value as it is, not {spec!r}")
+    if where == "json":
+        if kind in _LISTS or kind in _NUMBERS:  # a list's value is its JSON text already (see _replies_json)
+            return at
+        return lambda values: encode_basestring_ascii(values[at])
+    if where == "in_string":
+        if kind in plain or kind in _NUMBERS:
+            return at
+        return lambda values: encode_basestring_ascii(str(values[at]))[1:-1]
+    if times is None and cut is None and not spec_format:
+        return at  # f"{value}" is str(value), as the renderer wrote it
+
+    def shaped(values: tuple) -> str:
+        value = values[at]
+        if times is not None:
+            value = value * times
+        if cut is not None:
+            value = value[cut]
+        return format(value, spec_format or "")
+
+    return shaped
+
+
+def _compile(rendered: str, names: Sequence[str], json: bool, plain: Sequence[str] = ()) -> Tuple[List[str], List[Any]]:
+    """``rendered`` (text with markers) as its literal parts and the source of each slot between them."""
+    sources: List[Any] = []
+    literals: List[str] = [""]
+    if not json:
+        for at, piece in enumerate(_MARK.split(rendered)):
+            if at % 2:
+                sources.append(_source(piece, names, "text", plain))
+                literals.append("")
+            else:
+                literals[-1] += piece
+        return literals, sources
+    # whole values ("\u0000offset\u0000" with its quotes), and between them markers inside strings
+    for at, piece in enumerate(_JSON_WHOLE.split(rendered)):
+        if at % 2:
+            if _base(piece) in _HEX and piece in names:  # hex needs no escaping: the quotes stay literal
+                sources.append(names.index(piece))
+                literals[-1] += '"'
+                literals.append('"')
+            else:
+                sources.append(_source(piece, names, "json", plain))
+                literals.append("")
+            continue
+        for inner_at, text in enumerate(_JSON_INNER.split(piece)):
+            if inner_at % 2:
+                sources.append(_source(text, names, "in_string", plain))
+                literals.append("")
+            else:
+                literals[-1] += text
+    return literals, sources
+
+
+def _replies_json(replies: List[int]) -> str:
+    """A request's reply indices as JSON writes the list."""
+    if len(replies) == 1:
+        return f"[{replies[0]}]"
+    return "[" + ",".join(map(str, replies)) + "]"
+
+
+def _shown(item_value: Any, unit_value: Any, unit: Optional[str]) -> str:
+    """A value as a summary line shows it (capture.decode._label_and_shown)."""
+    return f"{item_value} ({unit_value:g} {unit})" if unit_value is not None else str(item_value)
+
+
+class _ReplyShape:
+    """What every reply of one shape shares: how to sign and scale its value, and a template per form."""
+
+    __slots__ = ("signed_bit", "wrap", "scale", "unit", "templates")
+
+    def __init__(self, size: int, item: Any, units: bool) -> None:
+        self.signed_bit = 1 << (8 * size - 1) if item is not None and item.signed else 0
+        self.wrap = 1 << (8 * size)
+        self.scale = item.scale if item is not None and units and item.unit is not None and item.scale is not None else None
+        self.unit = item.unit if self.scale is not None else None
+        # form (the signed value equals the raw one: the text block then shows one of them) -> template, or None
+        self.templates: Dict[bool, Optional[_Template]] = {}
+
+
+class _WriteShape:
+    """A Sync Write's shape: its template, and per write how to sign and scale the value."""
+
+    __slots__ = ("template", "writes")
+
+    def __init__(self, template: _Template, writes: List[Tuple[int, int, Optional[float], Optional[str]]]) -> None:
+        self.template = template
+        self.writes = tuple(writes)
+
+
+_MISSING = object()
+
+
+class ShapeRenderer:
+    """Records in, their output texts out (as ``render`` gives each entry's), the common shapes from templates.
+
+    ``render(entry)`` is the writer's text of one entry (a JSON object, or a
+    text block); ``json`` says which, for the markers. ``namer`` and ``units``
+    are those of the run: a StreamNamer (its ``version`` tells when it learnt
+    a model) or None; any other namer leaves every record to the general path.
+    """
+
+    def __init__(self, render: Callable[[Entry], str], json: bool, namer: Any = None, units: bool = False) -> None:
+        self.render = render
+        self.json = json
+        self.namer = namer
+        self.units = units
+        self.enabled = namer is None or hasattr(namer, "version")
+        self._replies: Dict[tuple, Optional[_ReplyShape]] = {}
+        self._requests: Dict[tuple, Optional[_Template]] = {}
+        self._writes: Dict[tuple, Optional[_WriteShape]] = {}
+        self.hits = 0  # records written from a template (for tests and the benchmark)
+
+    def texts(self, records: Sequence[Record]) -> Tuple[List[str], bool]:
+        """The output text of each record, and whether every one was clean (entry_is_clean)."""
+        out: List[str] = []
+        append = out.append
+        clean = True
+        namer, enabled = self.namer, self.enabled
+        version = getattr(namer, "version", 0)
+        replies, requests, writes = self._replies, self._requests, self._writes
+        last_request = layout = None
+        for record in records:
+            event = record.event
+            new_reply = new_request = new_write = None
+            if enabled and event.__class__ is Frame:
+                packet = event.packet
+                cls = packet.__class__
+                if cls is StatusPacket:
+                    request = record.request
+                    if request is not None and request.__class__ is InstructionPacket and record.reply_to is not None:
+                        params = packet.params
+                        size = len(params)
+                        if request is not last_request:
+                            last_request = request
+                            layout = _read_layout(request) if request.instruction in _READ_CODES else None
+                        # (a reply from 0xFE is a Fast read's combined one: the general path)
+                        span = layout.get(packet.servo_id) if layout is not None and 0 < size <= 8 and packet.servo_id != 0xFE else None
+                        if span is not None:
+                            key = (packet.servo_id, packet.error, size, span, event.stuffed, record.time is None,
+                                   record.latency_s is None, version)
+                            shape = replies.get(key, _MISSING)
+                            if shape is _MISSING:
+                                new_reply = key
+                            elif shape is not None:
+                                value = int.from_bytes(params, "little")
+                                item_value = value - shape.wrap if value & shape.signed_bit else value
+                                template = shape.templates.get(item_value == value, _MISSING)
+                                if template is _MISSING:
+                                    new_reply = key
+                                elif template is not None:
+                                    unit_value = round(item_value * shape.scale, 6) if shape.scale is not None else None
+                                    raw = event.raw.hex(" ").upper()
+                                    append(template.fill((
+                                        event.offset, record.time, raw[27:-6] if not event.stuffed else params.hex(" ").upper(), raw, value,
+                                        item_value, unit_value,
+                                        item_value if unit_value is None else f"{item_value} ({unit_value:g} {shape.unit})", record.reply_to,
+                                        record.latency_s, record.index)))
+                                    clean = clean and template.clean
+                                    self.hits += 1
+                                    continue
+                elif cls is InstructionPacket and packet.instruction == _SYNC_WRITE:
+                    params = packet.params
+                    size = len(params)
+                    length = params[2] | params[3] << 8 if size > 4 else 0
+                    if 0 < length <= 8 and (size - 4) % (length + 1) == 0 and record.retry_of is None:
+                        key = (params[:4], params[4 :: length + 1], event.stuffed, record.time is None, version)
+                        shape = writes.get(key, _MISSING)
+                        if shape is _MISSING:
+                            new_write = key
+                        elif shape is not None:
+                            values = [event.offset, record.time, params.hex(" ").upper(), event.raw.hex(" ").upper(), record.index]
+                            at = 5
+                            for signed_bit, wrap, scale, unit in shape.writes:
+                                data = params[at : at + length]
+                                value = int.from_bytes(data, "little")
+                                item_value = value - wrap if value & signed_bit else value
+                                unit_value = round(item_value * scale, 6) if scale is not None else None
+                                values += (data.hex(" ").upper(), value, item_value, unit_value,
+                                           item_value if unit_value is None else f"{item_value} ({unit_value:g} {unit})")
+                                at += length + 1
+                            append(shape.template.fill(tuple(values)))
+                            clean = clean and shape.template.clean
+                            self.hits += 1
+                            continue
+                elif cls is InstructionPacket and record.retry_of is None and not record.missing:
+                    key = (event.raw, record.time is None, version)
+                    template = requests.get(key, _MISSING)
+                    if template is _MISSING:
+                        new_request = key
+                    elif template is not None:
+                        append(template.fill((event.offset, record.time, record.index, _replies_json(record.replies))))
+                        clean = clean and template.clean
+                        self.hits += 1
+                        continue
+            entry = record_entry(record, namer, self.units)
+            text = self.render(entry)
+            append(text)
+            is_clean = entry_is_clean(entry)
+            clean = clean and is_clean
+            if new_reply is not None:
+                self._reply_form(new_reply, record, entry, text, is_clean)
+            elif new_request is not None:
+                self._request_template(new_request, entry, text, is_clean)
+            elif new_write is not None:
+                self._write_template(new_write, record, entry, text, is_clean)
+            if namer is not None and getattr(namer, "version", 0) != version:
+                version = namer.version  # a ping reply taught the namer a model: the names of what follows may change
+        return out, clean
+
+    # ------------------------------------------------------------ making templates
+    @staticmethod
+    def _keep(cache: Dict[Any, Any], key: Any, value: Any) -> None:
+        if len(cache) >= SHAPE_LIMIT:
+            cache.clear()
+        cache[key] = value
+
+    def _request_template(self, key: tuple, entry: Entry, general: str, clean: bool) -> None:
+        marked = dict(entry)
+        marked["offset"] = _Marker("offset")
+        if entry["time"] is not None:
+            marked["time"] = _Marker("time")
+        marked["index"] = _Marker("index")
+        marked["replies"] = _Marker("replies")
+        values = (entry["offset"], entry["time"], entry["index"], _replies_json(entry["replies"]))
+        self._keep(self._requests, key, self._checked(marked, _REQUEST, general, values, clean))
+
+    def _reply_form(self, key: tuple, record: Record, entry: Entry, general: str, clean: bool) -> None:
+        """A template for the form of this reply's shape, made from its entry (the shape too, the first time)."""
+        fields = entry["fields"] or {}
+        shape = self._replies.get(key, _MISSING)
+        if shape is _MISSING:
+            item = None
+            if "item_value" in fields:  # the namer's item for the span (describe found it so)
+                table = self.namer.table_for(record.event.packet.servo_id)
+                found = table.at(key[3][0]) if table is not None else None
+                item = found if found is not None and found.size == key[2] else None
+            shape = None if "item_value" in fields and item is None else _ReplyShape(key[2], item, self.units)
+            self._keep(self._replies, key, shape)
+        if shape is None:
+            return
+        value = fields.get("value")
+        item_value = fields.get("item_value", value)
+        unit_value = fields.get("value_in_unit")
+        same = item_value == value
+        shown = _shown(item_value, unit_value, shape.unit)
+        if not isinstance(value, int) or not entry["summary"].endswith(" = " + shown):
+            shape.templates[same] = None
+            return
+        marked = dict(entry)
+        marked_fields = dict(fields)
+        marked["offset"] = _Marker("offset")
+        if entry["time"] is not None:
+            marked["time"] = _Marker("time")
+        marked["params"] = marked_fields["data"] = _Marker("params")
+        marked["raw"] = _Marker("raw")
+        marked_fields["value"] = _Marker("value")
+        if "item_value" in fields:
+            marked_fields["item_value"] = _Marker("value" if same else "item_value")
+        if unit_value is not None:
+            marked_fields["value_in_unit"] = _Marker("unit_value")
+        marked["fields"] = marked_fields
+        marked["summary"] = entry["summary"][: -len(shown)] + _Marker("shown")
+        marked["reply_to"] = _Marker("reply_to")
+        if entry.get("latency_s") is not None:
+            marked["latency_s"] = _Marker("latency")
+        marked["index"] = _Marker("index")
+        values = (entry["offset"], entry["time"], entry["params"], entry["raw"], value, item_value, unit_value, shown,
+                  entry["reply_to"], entry.get("latency_s"), entry["index"])
+        plain = ("shown",) if shape.unit is None or encode_basestring_ascii(shape.unit)[1:-1] == shape.unit else ()
+        shape.templates[same] = self._checked(marked, _REPLY, general, values, clean, plain)
+
+    def _write_template(self, key: tuple, record: Record, entry: Entry, general: str, clean: bool) -> None:
+        """The template of a Sync Write's shape (address, length, IDs), made from its entry."""
+        fields = entry["fields"] or {}
+        writes = fields.get("writes") or []
+        self._keep(self._writes, key, None)
+        if entry["problem"] is not None or not writes or "address" not in fields:
+            return
+        length = fields["length"]
+        each: List[Tuple[int, int, Optional[float], Optional[str]]] = []
+        marked_writes = []
+        values: List[Any] = [entry["offset"], entry["time"], entry["params"], entry["raw"], entry["index"]]
+        segments = entry["summary"].split("; ")
+        if len(segments) != len(writes):
+            return
+        for i, write in enumerate(writes):
+            item = None
+            if "item_value" in write:
+                table = self.namer.table_for(write["id"])
+                found = table.at(fields["address"]) if table is not None else None
+                item = found if found is not None and found.size == length else None
+                if item is None:
+                    return
+            shape = _ReplyShape(length, item, self.units)
+            each.append((shape.signed_bit, shape.wrap, shape.scale, shape.unit))
+            value = write.get("value")
+            item_value = write.get("item_value", value)
+            unit_value = write.get("value_in_unit")
+            shown = _shown(item_value, unit_value, shape.unit)
+            if not isinstance(value, int) or not segments[i].endswith(" = " + shown):
+                return
+            if shape.unit is not None and encode_basestring_ascii(shape.unit)[1:-1] != shape.unit:
+                return  # a unit JSON escapes: left to the general path
+            marked = dict(write)
+            marked["data"], marked["value"] = _Marker(f"data{i}"), _Marker(f"value{i}")
+            if "item_value" in write:
+                marked["item_value"] = _Marker(f"item_value{i}")
+            if unit_value is not None:
+                marked["value_in_unit"] = _Marker(f"unit_value{i}")
+            marked_writes.append(marked)
+            segments[i] = segments[i][: -len(shown)] + _Marker(f"shown{i}")
+            values += [write["data"], value, item_value, unit_value, shown]
+        marked_entry = dict(entry)
+        marked_entry["offset"] = _Marker("offset")
+        if entry["time"] is not None:
+            marked_entry["time"] = _Marker("time")
+        marked_entry["params"], marked_entry["raw"], marked_entry["index"] = _Marker("params"), _Marker("raw"), _Marker("index")
+        marked_entry["fields"] = dict(fields, writes=marked_writes)
+        marked_entry["summary"] = "; ".join(segments)
+        names = _write_names(len(writes))
+        template = self._checked(marked_entry, names, general, tuple(values), clean, ("shown",))
+        if template is not None:
+            self._writes[key] = _WriteShape(template, each)
+
+    def _checked(self, marked: Entry, names: Sequence[str], general: str, values: tuple, clean: bool,
+                 plain: Sequence[str] = ()) -> Optional[_Template]:
+        """The template rendered from ``marked``, when it gives ``general`` for these ``values``; else None.
+        ``plain``: names whose text never needs escaping in a JSON string."""
+        try:
+            literals, sources = _compile(self.render(marked), names, self.json, plain)
+            template = _Template(literals, sources, names, clean)
+            return template if template.fill(values) == general else None
+        except (TypeError, ValueError, KeyError, IndexError, AttributeError):
+            return None  # the renderer did something to a value that a slot cannot say: the general path
