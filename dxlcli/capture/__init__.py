@@ -15,6 +15,8 @@ and what a capture says, from its records:
     naming.py     StreamNamer: item names per ID from the control tables
     filters.py    EntryFilter: --id, --instruction, --item, --errors-only
     summary.py    CaptureSummary: the --summary counters
+    counting.py   CountingStream: --summary's common exchanges counted with no record made
+    shapes.py     ShapeRenderer: repeated packet shapes written from templates (text and JSON)
     run.py        DecodeRun: records in, selected entries out, counted
 
 Imports protocol and errors, and (naming.py only) the registry; never bus,

@@ -38,6 +38,7 @@ class DecodeRun:
         self.totals = CaptureSummary(capture_format) if summary else None
         self.seen = 0  # records taken
         self.clean = True  # no shown packet failed its CRC or was malformed, no bytes skipped
+        self._shapes: Any = None  # the ShapeRenderer of write_batches, kept from one call to the next
 
     @property
     def counting_only(self) -> bool:
@@ -85,12 +86,19 @@ class DecodeRun:
         self.seen += count_chunks(chunks, self.totals, max_length, protocol, byte_s)
         self.clean = self.clean and self.totals.clean
 
+    @property
+    def shows_all(self) -> bool:
+        """Every record is shown, nothing counted: what write_batches is for."""
+        return self.show and not self.selected.active and self.totals is None
+
     def write_batches(self, batches: Iterable[List[Record]], writer: Any) -> None:
         """Every record shown, a batch at a time, to ``writer`` (``entry_text``, ``write_texts``, ``mode``): the
         repeated shapes from templates (capture.shapes), the rest by the writer's own ``entry_text``."""
         from dxlcli.capture.shapes import ShapeRenderer
 
-        shapes = ShapeRenderer(writer.entry_text, writer.mode != "text", self.namer, self.units)
+        shapes = self._shapes
+        if shapes is None or shapes.render != writer.entry_text:
+            shapes = self._shapes = ShapeRenderer(writer.entry_text, writer.mode != "text", self.namer, self.units)
         for records in batches:
             texts, clean = shapes.texts(records)
             self.seen += len(records)

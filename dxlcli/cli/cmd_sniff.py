@@ -78,7 +78,7 @@ def sniff(
 
     report = sniffing.listen(url, settings.baud, writer.write, namer, selected, units, summary, save_path, max_length, duration,
                              on_listening=None if settings.quiet else listening, protocol=reading,
-                             on_quiet=getattr(writer, "settle", None))
+                             on_quiet=getattr(writer, "settle", None), texts=writer if isinstance(writer, render.EntryWriter) else None)
     writer.close()
     if summary:
         (render.emit_json_line if settings.json else summary_text)(report.summary)

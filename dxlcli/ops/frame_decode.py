@@ -89,7 +89,7 @@ def decode_source(
             byte_s = 10 / baud if baud else None
             if run.counting_only:
                 run.count_chunks(source.chunks, max_length, protocol, byte_s)
-            elif texts is not None and run.show and not run.selected.active and run.totals is None:
+            elif texts is not None and run.shows_all:
                 run.write_batches(record_batches(source.chunks, max_length, protocol, byte_s), texts)
             else:
                 for entry in run.entries(iter_records(source.chunks, max_length, protocol, byte_s)):

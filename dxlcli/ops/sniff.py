@@ -162,6 +162,7 @@ def listen(
     on_listening: Optional[Callable[[], None]] = None,
     protocol: Any = 2,
     on_quiet: Optional[Callable[[], None]] = None,
+    texts: Any = None,
 ) -> SniffReport:
     """Listen to ``url`` at ``baud`` until Ctrl-C, ``duration`` seconds, or a port failure; each selected entry to ``write``.
 
@@ -171,6 +172,9 @@ def listen(
     ``protocol``: 2, 1 or "auto" (2.0 until a 1.0 packet is heard in the first
     64 KiB, then both; see capture.protocols). ``on_quiet()`` is called when a
     poll of the port found nothing and every entry so far has been written.
+    ``texts``: a writer with ``entry_text``, ``write_texts`` and ``mode`` (cli.render.EntryWriter); when
+    nothing is filtered or counted, each record goes to it as it comes, the repeated shapes written from
+    templates (capture.shapes): the text ``write`` would get, at less cost per packet.
 
     Latency: a live read is timed when it returns, after its bytes arrived,
     so no byte time is added: a reply's latency is the time between the read
@@ -193,14 +197,21 @@ def listen(
         try:
             if on_listening is not None:  # inside: a Ctrl-C as "listening" appears is a stop like any other
                 on_listening()
-            for entry in run.entries(sniffer.records((lambda: time.monotonic() >= deadline) if deadline else None)):
-                write(entry)
+            records = sniffer.records((lambda: time.monotonic() >= deadline) if deadline else None)
+            if texts is not None and run.shows_all:
+                run.write_batches(([record] for record in records), texts)
+            else:
+                for entry in run.entries(records):
+                    write(entry)
         except KeyboardInterrupt:
             pass
         except PortLost as error:
             lost = error
-        for entry in run.entries(sniffer.finish()):
-            write(entry)
+        if texts is not None and run.shows_all:
+            run.write_batches([list(sniffer.finish())], texts)
+        else:
+            for entry in run.entries(sniffer.finish()):
+                write(entry)
         return SniffReport(run.summary(), sniffer.bytes_in, sniffer.elapsed(), sniffer.dropped, lost or sniffer.lost)
     finally:
         if sniffer is not None:

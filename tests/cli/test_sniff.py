@@ -38,14 +38,15 @@ STEPS = [
 class OtherClient(threading.Thread):
     """The host program on the same line: instructions, then the simulated servos' replies."""
 
-    def __init__(self, line, bus, start_s=0.1, gap_s=0.02, baud=57600):
+    def __init__(self, line, bus, start_s=0.1, gap_s=0.02, baud=57600, steps=STEPS):
         super().__init__(daemon=True)
         self.line, self.bus, self.start_s, self.gap_s, self.baud = line, bus, start_s, gap_s, baud
+        self.steps = steps
         self.sent = []
 
     def run(self):
         time.sleep(self.start_s)
-        for packet in STEPS:
+        for packet in self.steps:
             data = encode(packet)
             self.line.write(data)
             self.sent.append(data)
@@ -184,6 +185,33 @@ def test_sniff_command_json_summary_and_save(monkeypatch, line, sim_bus, tmp_pat
     replay = json.loads(again.stdout)
     keep = ("raw", "summary", "reply_to", "time", "latency_s", "missing_replies")
     assert [{k: e.get(k) for k in keep} for e in replay] == [{k: p.get(k) for k in keep} for p in packets]
+
+
+@pytest.mark.parametrize("mode", [["--view", "detail"], ["--json"]], ids=["text", "jsonl"])
+def test_sniff_writes_what_the_general_path_writes_of_its_saved_capture(monkeypatch, line, sim_bus, tmp_path, bench, mode):
+    """Live output goes through the templates of repeated shapes (capture.shapes); it must be, byte for byte,
+    what the general path (an entry per record, the writer's entry_text) gives for the very bytes and times heard."""
+    import io
+
+    from dxlcli.capture import iter_records, open_capture
+    from dxlcli.cli.cmd_frame import entry_writer
+    from dxlcli.ops.naming import stream_namer
+
+    saved = tmp_path / "bus.csv"
+    client = OtherClient(line, sim_bus, gap_s=0.005, steps=STEPS * 4)
+    client.start()
+    result, _ = sniff_cli(monkeypatch, line, "--baud", "57600", "--duration", "30", "-q", "--save", str(saved), "--bus", str(bench), *mode,
+                          client=client)
+    assert result.exit_code == 0, stderr_of(result)
+    writer = entry_writer("jsonl" if mode == ["--json"] else "text")
+    writer.out = io.StringIO()
+    namer = stream_namer(bus_file=str(bench))
+    with open(saved, "rb") as handle:
+        for record in iter_records(open_capture(handle, "auto", str(saved)).chunks()):
+            writer.write(record_entry(record, namer))
+    writer.close()
+    assert result.stdout == writer.out.getvalue()
+    assert result.stdout.count("Present Position") >= 12
 
 
 def test_sniff_filters_and_text(monkeypatch, line, sim_bus):
