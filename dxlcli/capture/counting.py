@@ -24,17 +24,45 @@ capture.
 
 from __future__ import annotations
 
+from array import array
 from typing import Any, Dict, List, Optional, Tuple
 
-from dxlcli.capture.pairing import _ANY, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, _Exchange, Record, RecordStream
+from dxlcli.capture.pairing import _ANY, _READS, _REPLY_OF, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, _Exchange, Record, RecordStream
 from dxlcli.capture.protocols import Protocol, may_mix
 from dxlcli.capture.summary import CaptureSummary
-from dxlcli.protocol import Frame, InstructionPacket, StatusPacket
+from dxlcli.protocol import Frame, Instruction, InstructionPacket, Reply, StatusPacket, StreamParser, accel
+
+# the C speed-up's state list (count_frames in protocol/_speedups.c reads and writes it in this order)
+_FAST, _LAST, _INDEX, _SIZE, _COUNT, _SENT, _STATUS, _WRITES, _RETRIES, _MISSING = range(10)
+_KINDS = {Reply.NONE: 0, Reply.ONE: 1, Reply.PER_ID: 2, Reply.COMBINED: 3}
+_configured: List[bool] = []
+
+
+def _configure() -> Optional[bool]:
+    """Give the C speed-up the tables it implies replies from (pairing's own); None without it."""
+    if accel.configure_counting is None:
+        return None
+    if not _configured:
+        kinds = bytes(_KINDS[_REPLY_OF[code]] if code in _REPLY_OF else 4 for code in range(256))
+        reads = bytes(1 if code in _READS else 0 for code in range(256))
+        accel.configure_counting(kinds, reads, int(Instruction.SYNC_READ), int(Instruction.PING))
+        _configured.append(True)
+    return True
 
 _new = object.__new__
 # the open exchange while it is counted here: (request frame, its index, whether it retries the last one,
 # the IDs it expects in order, how many have answered, whether it is a read); None when there is none
 _Open = Optional[Tuple[Frame, int, bool, Tuple[int, ...], int, bool]]
+
+
+class _Hook:
+    """What the parser counts with: the C code's ``state`` and ``hand(events)`` (CountingStream.hand)."""
+
+    __slots__ = ("state", "hand")
+
+    def __init__(self, state: list, hand: Any) -> None:
+        self.state = state
+        self.hand = hand
 
 
 class CountingStream(RecordStream):
@@ -46,10 +74,66 @@ class CountingStream(RecordStream):
         self.totals = totals
         self.count = 0  # records counted (events taken)
         self._fast: _Open = None
+        self._state: Optional[list] = None  # the C speed-up's state (_c_state), when it counts
+        self._hook: Optional[_Hook] = None  # what the parser is given: that state and ``hand``
         self._sent_fast: Dict[int, int] = {}  # ID << 8 | instruction -> instructions, until merged
         self._status_fast: Dict[int, int] = {}  # ID << 8 | error -> statuses answering in order, until merged
 
     # ------------------------------------------------------------ input
+    def feed(self, data: bytes, marks: Optional[List[Tuple[int, float]]] = None) -> List[Record]:
+        """Count what ``data`` completes; with the C speed-up, the parser counts the common packets itself.
+
+        The parser hands over (``hand``) the events it made before each run of
+        packets it counts, so that they are counted in stream order; while the
+        general path holds an exchange, the C code counts nothing (``_FAST`` is
+        False), so each packet goes to the general path until the exchange closes.
+        """
+        state = None
+        if accel.count_frames is not None and not marks and self.timeline is None and self.parser.__class__ is StreamParser:
+            state = self._c_state()
+        if state is None:
+            return super().feed(data, marks)
+        self.bytes_in += len(data)
+        self._to_state()
+        self.parser.counting = self._hook
+        try:
+            events = self.parser.feed(data)
+        finally:
+            self.parser.counting = None
+            self._from_state()
+        return self._push(events) if events else []
+
+    def hand(self, events: List[Any]) -> None:
+        """The parser's events before a run it counts: counted now, in order."""
+        self._from_state()
+        self._push(events)
+        self._to_state()
+
+    def _to_state(self) -> None:
+        state = self._state
+        state[_FAST] = False if self._open is not None else self._fast
+        state[_LAST], state[_INDEX] = self._last, self._index
+
+    def _from_state(self) -> None:
+        state = self._state
+        if state[_FAST] is not False:
+            self._fast = state[_FAST]
+        self._last, self._index = state[_LAST], state[_INDEX]
+        self.totals.bytes += state[_SIZE]
+        self.count += state[_COUNT]
+        state[_SIZE] = state[_COUNT] = 0
+
+    def _c_state(self) -> Optional[list]:
+        """The state the C speed-up counts into (its layout: _FAST ... _MISSING); made on first use."""
+        if self._state is None:
+            if _configure() is None:
+                return None
+            totals = self.totals
+            self._state = [None, None, 0, 0, 0, array("q", bytes(8 << 16)), array("q", bytes(8 << 16)), self._answers_writes,
+                           totals._retries, totals._missing]
+            self._hook = _Hook(self._state, self.hand)
+        return self._state
+
     def expire(self) -> List[Record]:
         self._finish()
         self._count(super().expire())
@@ -57,7 +141,7 @@ class CountingStream(RecordStream):
         return []
 
     def close(self) -> List[Record]:
-        self._push(self.parser.close())
+        self._push(self.parser.close())  # (parser.counting is None here: the last events are the Python code's)
         return self.expire()
 
     # ------------------------------------------------------------ counting
@@ -195,6 +279,12 @@ class CountingStream(RecordStream):
             status[(key >> 8, key & 0xFF, False)] += count
         self._sent_fast.clear()
         self._status_fast.clear()
+        if self._state is not None:  # the C speed-up's: an array of 65536 counts each
+            for counts, into, extra in ((self._state[_SENT], sent, ()), (self._state[_STATUS], status, (False,))):
+                for key, count in enumerate(counts):
+                    if count:
+                        into[(key >> 8, key & 0xFF) + extra] += count
+                        counts[key] = 0
 
 
 def count_chunks(chunks: Any, totals: CaptureSummary, max_length: int = CAPTURE_MAX_LENGTH, protocol: Protocol = 2,

@@ -12,11 +12,25 @@
  * tests/protocol/test_speedups.py checks that the two paths give equal
  * events on random, damaged and hostile streams in random chunkings.
  *
+ * A second job, for --summary (dxlcli.capture.counting): count_frames()
+ * walks the same run of clean packets but, while no event is pending,
+ * counts the common ones instead of building them: a 2.0 instruction (the
+ * replies it implies, by the rules of capture.pairing.expected_replies, from
+ * tables given to configure_counting) and the reply next in order of the
+ * open exchange. It stops at anything else (a stuffed packet, a reply out of
+ * order, a CRC Error status, a broadcast Ping), builds that one packet as a
+ * Frame, and returns: the parser hands it to the Python code before going
+ * on (and with an event pending, this is take_frames). Its state is the
+ * Python counting path's own (a list, see counting.py), so either may carry
+ * on where the other stopped. tests/capture/test_counting.py holds the
+ * counts equal to the general path's.
+ *
  * SOURCE_HASH is baked in by setup.py (the hash of this file, see
  * dxlcli.protocol.accel.source_hash): a build from other sources is not used.
  */
 #define PY_SSIZE_T_CLEAN
 #include <Python.h>
+#include <string.h>
 
 #ifndef SOURCE_HASH
 #define SOURCE_HASH "unknown" /* built without setup.py: never trusted */
@@ -212,6 +226,513 @@ take_frames(PyObject *module, PyObject *args)
     return PyLong_FromSsize_t(pos);
 }
 
+/* ---------------------------------------------------------------- counting (--summary) */
+enum { KIND_NONE = 0, KIND_ONE = 1, KIND_PER_ID = 2, KIND_COMBINED = 3, KIND_UNKNOWN = 4 };
+static unsigned char reply_kind[256], is_read_code[256];
+static int counting_ready = 0, sync_read_code = 0x82, ping_code = 0x01;
+#define MAX_EXPECTED 256
+enum { ST_FAST, ST_LAST, ST_INDEX, ST_SIZE, ST_COUNT, ST_SENT, ST_STATUS, ST_WRITES, ST_RETRIES, ST_MISSING, ST_SLOTS };
+
+/* counter[key] += by, on a dict of int -> int (a Counter) */
+static int
+bump(PyObject *counter, long key, long by)
+{
+    PyObject *k = PyLong_FromLong(key);
+    if (k == NULL)
+        return -1;
+    PyObject *old = PyDict_GetItemWithError(counter, k);
+    long value = by;
+    if (old != NULL)
+        value += PyLong_AsLong(old);
+    else if (PyErr_Occurred()) {
+        Py_DECREF(k);
+        return -1;
+    }
+    PyObject *v = PyLong_FromLong(value);
+    int failed = v == NULL || PyDict_SetItem(counter, k, v) < 0;
+    Py_XDECREF(v);
+    Py_DECREF(k);
+    return failed ? -1 : 0;
+}
+
+typedef struct {
+    /* the open exchange: its request is in the buffer (frame == NULL) or was handed in (frame, raw) */
+    int open;
+    PyObject *frame, *raw;
+    const unsigned char *request;
+    Py_ssize_t request_size, request_at;
+    long request_index;
+    int retry, is_read;
+    unsigned char expected[MAX_EXPECTED];
+    Py_ssize_t expected_count, answered;
+    /* the last instruction: its bytes in the buffer (last_raw == NULL) or an object handed in */
+    int has_last;
+    PyObject *last_raw;
+    const unsigned char *last;
+    Py_ssize_t last_size, last_at;
+    int last_failed;
+    long last_index;
+} CountState;
+
+/* The IDs a good 2.0 instruction implies replies from, in order (capture.pairing.expected_replies);
+ * -1 for a broadcast Ping (anyone may answer: the Python code's case) or more IDs than we keep. */
+static Py_ssize_t
+implied(const unsigned char *packet, Py_ssize_t params_size, unsigned char *out)
+{
+    unsigned int servo_id = packet[4], code = packet[7];
+    const unsigned char *params = packet + 8;
+    Py_ssize_t count = 0;
+    switch (reply_kind[code]) {
+    case KIND_UNKNOWN:
+        if (servo_id == 0xFE)
+            return 0;
+        out[0] = (unsigned char)servo_id;
+        return 1;
+    case KIND_ONE:
+        if (servo_id == 0xFE)
+            return code == (unsigned int)ping_code ? -1 : 0;
+        out[0] = (unsigned char)servo_id;
+        return 1;
+    case KIND_PER_ID:
+        if (code == (unsigned int)sync_read_code) {
+            if (params_size < 5)
+                return 0;
+            count = params_size - 4;
+            if (count > MAX_EXPECTED)
+                return -1;
+            memcpy(out, params + 4, (size_t)count);
+            return count;
+        }
+        if (params_size == 0 || params_size % 5)
+            return 0;
+        count = params_size / 5;
+        if (count > MAX_EXPECTED)
+            return -1;
+        for (Py_ssize_t i = 0; i < count; i++)
+            out[i] = params[5 * i];
+        return count;
+    case KIND_COMBINED:
+        out[0] = 0xFE;
+        return 1;
+    default:
+        return 0;
+    }
+}
+
+static int
+in_set(PyObject *set, unsigned int servo_id)
+{
+    PyObject *key = PyLong_FromUnsignedLong(servo_id);
+    if (key == NULL)
+        return -1;
+    int found = PySet_Contains(set, key);
+    Py_DECREF(key);
+    return found;
+}
+
+static int
+add_to_set(PyObject *set, unsigned int servo_id)
+{
+    PyObject *key = PyLong_FromUnsignedLong(servo_id);
+    if (key == NULL)
+        return -1;
+    int failed = PySet_Add(set, key);
+    Py_DECREF(key);
+    return failed;
+}
+
+/* Close the open exchange (capture.counting.CountingStream._close_fast): count the request, its retry and
+ * the replies that never came; it becomes the last instruction. */
+static int
+close_exchange(CountState *st, long long *sent, PyObject **slots, long long *size, long long *count)
+{
+    const unsigned char *request = st->request;
+    unsigned int servo_id = request[4], code = request[7];
+    sent[(servo_id << 8) | code]++;
+    *size += st->request_size;
+    *count += 1;
+    if (st->retry && bump(slots[ST_RETRIES], servo_id, 1) < 0)
+        return -1;
+    int failed = 0;
+    for (Py_ssize_t i = st->answered; i < st->expected_count; i++) {
+        unsigned int missing = st->expected[i];
+        int asked = st->is_read;
+        if (!asked) {
+            asked = in_set(slots[ST_WRITES], missing);
+            if (asked < 0)
+                return -1;
+        }
+        if (asked) {
+            if (bump(slots[ST_MISSING], missing, 1) < 0)
+                return -1;
+            failed = 1;
+        }
+    }
+    Py_XSETREF(st->last_raw, st->raw);  /* the request's bytes object, if it was handed in (else NULL) */
+    st->raw = NULL;
+    Py_CLEAR(st->frame);
+    st->has_last = 1;
+    st->last = request;
+    st->last_size = st->request_size;
+    st->last_at = st->request_at;
+    st->last_failed = failed;
+    st->last_index = st->request_index;
+    st->open = 0;
+    return 0;
+}
+
+static PyObject *
+bytes_at(const unsigned char *data, Py_ssize_t size)
+{
+    return PyBytes_FromStringAndSize((const char *)data, size);
+}
+
+/* A Frame of the clean, unstuffed packet buf[p:end], as take_frames builds it. */
+static PyObject *
+frame_of(const unsigned char *buf, Py_ssize_t p, Py_ssize_t end, Py_ssize_t base)
+{
+    PyObject *packet = build_packet(buf, p, end - 2, 0);
+    if (packet == NULL)
+        return NULL;
+    PyObject *frame = new_instance(frame_type);
+    if (frame == NULL) {
+        Py_DECREF(packet);
+        return NULL;
+    }
+    if (set_field(frame, s_packet, packet) < 0 || set_field(frame, s_raw, bytes_at(buf + p, end - p)) < 0
+        || set_field(frame, s_offset, PyLong_FromSsize_t(base + p)) < 0 || set_field(frame, s_stuffed, PyBool_FromLong(0)) < 0) {
+        Py_DECREF(frame);
+        return NULL;
+    }
+    return frame;
+}
+
+/* Read the state list the Python code keeps (counting.py, CountingStream._state) into st. */
+static int
+load_state(PyObject **slots, CountState *st)
+{
+    memset(st, 0, sizeof(*st));
+    PyObject *fast = slots[ST_FAST];
+    if (fast != Py_None) {
+        /* (request frame, its index, retry, expected IDs, how many answered, is a read) */
+        if (!PyTuple_Check(fast) || PyTuple_GET_SIZE(fast) != 6)
+            return 1;
+        PyObject *expected = PyTuple_GET_ITEM(fast, 3);
+        if (!PyTuple_Check(expected) || PyTuple_GET_SIZE(expected) > MAX_EXPECTED)
+            return 1;
+        PyObject *raw = PyObject_GetAttr(PyTuple_GET_ITEM(fast, 0), s_raw);
+        if (raw == NULL)
+            return -1;
+        if (!PyBytes_Check(raw) || PyBytes_GET_SIZE(raw) < 10) {
+            Py_DECREF(raw);
+            return 1;
+        }
+        st->expected_count = PyTuple_GET_SIZE(expected);
+        for (Py_ssize_t i = 0; i < st->expected_count; i++) {
+            long id = PyLong_AsLong(PyTuple_GET_ITEM(expected, i));
+            if (id < 0 || id > 255) {
+                Py_DECREF(raw);
+                return PyErr_Occurred() ? -1 : 1;
+            }
+            st->expected[i] = (unsigned char)id;
+        }
+        st->open = 1;
+        st->raw = raw;
+        st->frame = PyTuple_GET_ITEM(fast, 0);
+        Py_INCREF(st->frame);
+        st->request = (const unsigned char *)PyBytes_AS_STRING(raw);
+        st->request_size = PyBytes_GET_SIZE(raw);
+        st->request_at = -1;
+        st->request_index = PyLong_AsLong(PyTuple_GET_ITEM(fast, 1));
+        st->retry = PyObject_IsTrue(PyTuple_GET_ITEM(fast, 2));
+        st->answered = PyLong_AsSsize_t(PyTuple_GET_ITEM(fast, 4));
+        st->is_read = PyObject_IsTrue(PyTuple_GET_ITEM(fast, 5));
+        if (PyErr_Occurred())
+            return -1;
+    }
+    PyObject *last = slots[ST_LAST];
+    if (last != Py_None) {
+        /* (raw, failed, index) */
+        if (!PyTuple_Check(last) || PyTuple_GET_SIZE(last) != 3 || !PyBytes_Check(PyTuple_GET_ITEM(last, 0)))
+            return 1;
+        st->has_last = 1;
+        st->last_raw = PyTuple_GET_ITEM(last, 0);
+        Py_INCREF(st->last_raw);
+        st->last = (const unsigned char *)PyBytes_AS_STRING(st->last_raw);
+        st->last_size = PyBytes_GET_SIZE(st->last_raw);
+        st->last_at = -1;
+        st->last_failed = PyObject_IsTrue(PyTuple_GET_ITEM(last, 1));
+        st->last_index = PyLong_AsLong(PyTuple_GET_ITEM(last, 2));
+        if (PyErr_Occurred())
+            return -1;
+    }
+    return 0;
+}
+
+static void
+clear_state(CountState *st)
+{
+    Py_CLEAR(st->frame);
+    Py_CLEAR(st->raw);
+    Py_CLEAR(st->last_raw);
+}
+
+/* Write st back into the state list; what is still in the buffer becomes objects. */
+static int
+store_state(PyObject *state, CountState *st, const unsigned char *buf, Py_ssize_t base, long index)
+{
+    PyObject *fast = Py_None, *last = Py_None;
+    Py_INCREF(Py_None);
+    Py_INCREF(Py_None);
+    if (st->open) {
+        PyObject *frame = st->frame;
+        if (frame == NULL)
+            frame = frame_of(buf, st->request_at, st->request_at + st->request_size, base);
+        else
+            Py_INCREF(frame);
+        PyObject *expected = frame == NULL ? NULL : PyTuple_New(st->expected_count);
+        for (Py_ssize_t i = 0; expected != NULL && i < st->expected_count; i++)
+            PyTuple_SET_ITEM(expected, i, PyLong_FromUnsignedLong(st->expected[i]));
+        if (expected == NULL) {
+            Py_XDECREF(frame);
+            goto fail;
+        }
+        Py_DECREF(fast);
+        fast = Py_BuildValue("(NlNNnN)", frame, st->request_index, PyBool_FromLong(st->retry), expected, st->answered,
+                             PyBool_FromLong(st->is_read));
+        if (fast == NULL)
+            goto fail;
+    }
+    if (st->has_last) {
+        PyObject *raw = st->last_raw;
+        if (raw == NULL)
+            raw = bytes_at(buf + st->last_at, st->last_size);
+        else
+            Py_INCREF(raw);
+        if (raw == NULL)
+            goto fail;
+        Py_DECREF(last);
+        last = Py_BuildValue("(NNl)", raw, PyBool_FromLong(st->last_failed), st->last_index);
+        if (last == NULL)
+            goto fail;
+    }
+    PyObject *index_value = PyLong_FromLong(index);
+    if (index_value == NULL)
+        goto fail;
+    if (PyList_SetItem(state, ST_FAST, fast) < 0 || PyList_SetItem(state, ST_LAST, last) < 0
+        || PyList_SetItem(state, ST_INDEX, index_value) < 0)
+        return -1;  /* (SetItem steals, even when it fails) */
+    return 0;
+fail:
+    Py_XDECREF(fast);
+    Py_XDECREF(last);
+    return -1;
+}
+
+static PyObject *
+count_frames(PyObject *module, PyObject *args)
+{
+    PyObject *buffer, *events, *state;
+    Py_ssize_t pos, base, max_length;
+    if (!PyArg_ParseTuple(args, "O!nnnO!O!:count_frames", &PyBytes_Type, &buffer, &pos, &base, &max_length,
+                          &PyList_Type, &events, &PyList_Type, &state))
+        return NULL;
+    if (PyList_GET_SIZE(events) || !counting_ready || PyList_GET_SIZE(state) != ST_SLOTS) {
+        /* an event is pending: the Python code must see it before anything later is counted */
+        PyObject *take_args = Py_BuildValue("(OnnnO)", buffer, pos, base, max_length, events);
+        if (take_args == NULL)
+            return NULL;
+        PyObject *taken = take_frames(module, take_args);
+        Py_DECREF(take_args);
+        return taken;
+    }
+    PyObject *slots[ST_SLOTS];
+    for (int i = 0; i < ST_SLOTS; i++)
+        slots[i] = PyList_GET_ITEM(state, i);
+    if (!PySet_Check(slots[ST_WRITES]) || !PyDict_Check(slots[ST_RETRIES]) || !PyDict_Check(slots[ST_MISSING])) {
+        PyErr_SetString(PyExc_TypeError, "count_frames: the state's set or counters are of the wrong type");
+        return NULL;
+    }
+    Py_buffer sent_view, status_view;
+    if (PyObject_GetBuffer(slots[ST_SENT], &sent_view, PyBUF_WRITABLE) < 0)
+        return NULL;
+    if (PyObject_GetBuffer(slots[ST_STATUS], &status_view, PyBUF_WRITABLE) < 0) {
+        PyBuffer_Release(&sent_view);
+        return NULL;
+    }
+    PyObject *result = NULL;
+    CountState st;
+    int loaded = load_state(slots, &st);
+    if (loaded != 0 || sent_view.len != 65536 * (Py_ssize_t)sizeof(long long) || status_view.len != sent_view.len) {
+        clear_state(&st);
+        PyBuffer_Release(&sent_view);
+        PyBuffer_Release(&status_view);
+        if (loaded < 0)
+            return NULL;
+        if (loaded == 0) {
+            PyErr_SetString(PyExc_ValueError, "count_frames: the counters must be 65536 long longs");
+            return NULL;
+        }
+        return PyLong_FromSsize_t(pos);  /* a state we do not keep: nothing counted here */
+    }
+    long long *sent = (long long *)sent_view.buf, *status = (long long *)status_view.buf;
+    long index = PyLong_AsLong(slots[ST_INDEX]);
+    long long size = 0, count = 0;
+    const unsigned char *buf = (const unsigned char *)PyBytes_AS_STRING(buffer);
+    Py_ssize_t n = PyBytes_GET_SIZE(buffer);
+    unsigned char implied_ids[MAX_EXPECTED];
+    if (PyErr_Occurred() || pos < 0 || pos > n) {
+        if (!PyErr_Occurred())
+            PyErr_SetString(PyExc_ValueError, "position outside the buffer");
+        goto done;
+    }
+    Py_ssize_t clean_end = -1;  /* where the clean packet this stopped at ends (-1: it stopped at no such packet) */
+    int clean_stuffed = 0;
+    for (;;) {
+        Py_ssize_t p = pos;
+        clean_end = -1;
+        if (p + 8 > n || buf[p] != 0xFF || buf[p + 1] != 0xFF || buf[p + 2] != 0xFD || buf[p + 3] != 0x00)
+            break;
+        unsigned int servo_id = buf[p + 4], instruction = buf[p + 7];
+        Py_ssize_t length = (Py_ssize_t)buf[p + 5] | ((Py_ssize_t)buf[p + 6] << 8);
+        if (servo_id == 0xFD || servo_id == 0xFF || length < 3 || (length < 4 && instruction == 0x55) || length > max_length)
+            break;
+        Py_ssize_t end = p + 7 + length;
+        if (end > n)
+            break;
+        Py_ssize_t stop = end - 2;
+        if (crc16(buf + p, stop - p) != ((unsigned int)buf[stop] | ((unsigned int)buf[stop + 1] << 8)))
+            break;
+        /* from here on the packet is clean: one this does not count is built as an event (see below) */
+        clean_end = end;
+        clean_stuffed = !(instruction == 0x55 && servo_id == 0xFE) && has_stuffing(buf + p + 7, stop - (p + 7));
+        if (clean_stuffed)
+            break;  /* stuffed: left to the Python code */
+        if (instruction == 0x55) {
+            unsigned int error = buf[p + 8];
+            if (!st.open || st.answered >= st.expected_count || st.expected[st.answered] != servo_id || (error & 0x7F) == 0x03)
+                break;
+            clean_end = -1;
+            status[(servo_id << 8) | error]++;
+            size += end - p;
+            count++;
+            index++;
+            st.answered++;
+            if (!st.is_read && add_to_set(slots[ST_WRITES], servo_id) < 0)
+                goto done;
+            if (st.answered == st.expected_count) {
+                if (close_exchange(&st, sent, slots, &size, &count) < 0)
+                    goto done;
+                /* every reply came: not failed (a CRC Error status is not counted here) */
+            }
+            pos = end;
+            continue;
+        }
+        Py_ssize_t expected = implied(buf + p, stop - (p + 8), implied_ids);
+        if (expected < 0)
+            break;  /* a broadcast Ping, or more IDs than kept: the Python code's */
+        clean_end = -1;
+        if (st.open && close_exchange(&st, sent, slots, &size, &count) < 0)
+            goto done;
+        Py_ssize_t raw_size = end - p;
+        int retry = st.has_last && st.last_failed && st.last_size == raw_size && memcmp(st.last, buf + p, (size_t)raw_size) == 0;
+        if (expected == 0) {  /* nothing to wait for: counted now */
+            sent[(servo_id << 8) | instruction]++;
+            size += raw_size;
+            count++;
+            if (retry && bump(slots[ST_RETRIES], servo_id, 1) < 0)
+                goto done;
+            Py_CLEAR(st.last_raw);
+            st.has_last = 1;
+            st.last = buf + p;
+            st.last_size = raw_size;
+            st.last_at = p;
+            st.last_failed = 0;
+            st.last_index = index;
+        }
+        else {
+            st.open = 1;
+            st.request = buf + p;
+            st.request_size = raw_size;
+            st.request_at = p;
+            st.request_index = index;
+            st.retry = retry;
+            st.is_read = is_read_code[instruction];
+            memcpy(st.expected, implied_ids, (size_t)expected);
+            st.expected_count = expected;
+            st.answered = 0;
+        }
+        index++;
+        pos = end;
+    }
+    if (store_state(state, &st, buf, base, index) < 0)
+        goto done;
+    {
+        PyObject *added = PyLong_FromLongLong(size), *counted = PyLong_FromLongLong(count);
+        PyObject *new_size = added ? PyNumber_Add(PyList_GET_ITEM(state, ST_SIZE), added) : NULL;
+        PyObject *new_count = counted ? PyNumber_Add(PyList_GET_ITEM(state, ST_COUNT), counted) : NULL;
+        Py_XDECREF(added);
+        Py_XDECREF(counted);
+        if (new_size == NULL || new_count == NULL) {
+            Py_XDECREF(new_size);
+            Py_XDECREF(new_count);
+            goto done;
+        }
+        PyList_SetItem(state, ST_SIZE, new_size);
+        PyList_SetItem(state, ST_COUNT, new_count);
+    }
+    result = PyLong_FromSsize_t(pos);
+done:
+    clear_state(&st);
+    PyBuffer_Release(&sent_view);
+    PyBuffer_Release(&status_view);
+    if (result == NULL || clean_end < 0)
+        return result;
+    /* stopped at a clean packet this does not count: that one packet becomes an event, and the parser
+     * hands it to the Python code before anything after it is counted */
+    Py_DECREF(result);
+    PyObject *packet = build_packet(buf, pos, clean_end - 2, clean_stuffed);
+    if (packet == NULL)
+        return NULL;
+    PyObject *frame = new_instance(frame_type);
+    if (frame == NULL) {
+        Py_DECREF(packet);
+        return NULL;
+    }
+    if (set_field(frame, s_packet, packet) < 0 || set_field(frame, s_raw, bytes_at(buf + pos, clean_end - pos)) < 0
+        || set_field(frame, s_offset, PyLong_FromSsize_t(base + pos)) < 0
+        || set_field(frame, s_stuffed, PyBool_FromLong(clean_stuffed)) < 0 || PyList_Append(events, frame) < 0) {
+        Py_DECREF(frame);
+        return NULL;
+    }
+    Py_DECREF(frame);
+    return PyLong_FromSsize_t(clean_end);
+}
+
+static PyObject *
+configure_counting(PyObject *module, PyObject *args)
+{
+    (void)module;
+    Py_buffer kinds, reads;
+    int sync_read, ping;
+    if (!PyArg_ParseTuple(args, "y*y*ii:configure_counting", &kinds, &reads, &sync_read, &ping))
+        return NULL;
+    if (kinds.len != 256 || reads.len != 256) {
+        PyBuffer_Release(&kinds);
+        PyBuffer_Release(&reads);
+        PyErr_SetString(PyExc_ValueError, "configure_counting: two tables of 256 bytes");
+        return NULL;
+    }
+    memcpy(reply_kind, kinds.buf, 256);
+    memcpy(is_read_code, reads.buf, 256);
+    sync_read_code = sync_read;
+    ping_code = ping;
+    counting_ready = 1;
+    PyBuffer_Release(&kinds);
+    PyBuffer_Release(&reads);
+    Py_RETURN_NONE;
+}
+
 static PyObject *
 configure(PyObject *module, PyObject *args)
 {
@@ -251,6 +772,11 @@ static PyMethodDef methods[] = {
     {"take_frames", take_frames, METH_VARARGS,
      "take_frames(buffer, pos, base, max_length, events) -> int\n\n"
      "Append a Frame for each clean packet from buffer[pos:] on; return where the run ends."},
+    {"count_frames", count_frames, METH_VARARGS,
+     "count_frames(buffer, pos, base, max_length, events, state) -> int\n\n"
+     "Count the common clean packets from buffer[pos:] on into state (see dxlcli.capture.counting); build the rest as take_frames."},
+    {"configure_counting", configure_counting, METH_VARARGS,
+     "configure_counting(reply_kinds, is_read, sync_read_code, ping_code): the tables count_frames implies replies from."},
     {"configure", configure, METH_VARARGS,
      "configure(Frame, InstructionPacket, StatusPacket, unstuff): the classes and function to build with."},
     {"crc16", crc16_py, METH_VARARGS, "crc16(data) -> int: the Protocol 2.0 CRC (for tests)."},

@@ -28,6 +28,8 @@ PARSER_MODULE = "_dxlcli_speedups"
 PARSER_SOURCES = (Path(__file__).with_name("_speedups.c"),)
 
 take_frames: Optional[Callable[..., int]] = None
+count_frames: Optional[Callable[..., int]] = None  # --summary's counting in C (capture.counting); None with take_frames
+configure_counting: Optional[Callable[..., None]] = None
 why_not: str = ""
 _loaded = False  # load() ran: the parser was imported (it calls load)
 
@@ -73,13 +75,14 @@ def built(module_name: str, sources: Sequence[Path]) -> Tuple[Optional[ModuleTyp
 
 def load(frame: type, instruction: type, status: type, unstuff: Callable[[bytes], bytes]) -> None:
     """Called once by ``parser``, with the classes the events are built from."""
-    global take_frames, why_not, _loaded
-    take_frames, _loaded = None, True
+    global take_frames, count_frames, configure_counting, why_not, _loaded
+    take_frames, count_frames, configure_counting, _loaded = None, None, None, True
     speedups, why_not = built(PARSER_MODULE, PARSER_SOURCES)
     if speedups is None:
         return
     speedups.configure(frame, instruction, status, unstuff)
     take_frames = speedups.take_frames
+    count_frames, configure_counting = speedups.count_frames, speedups.configure_counting
 
 
 def status() -> str:

@@ -31,7 +31,7 @@ from __future__ import annotations
 
 import struct
 from dataclasses import dataclass
-from typing import Dict, List, Optional, Union
+from typing import Any, Dict, List, Optional, Union
 
 from dxlcli.protocol import accel
 from dxlcli.protocol import crc as _crc
@@ -108,6 +108,10 @@ class StreamParser:
         self._buf = b""  # bytes, not a bytearray: slices of it are the events' raw bytes, copied once
         self._base = 0  # stream offset of _buf[0]
         self._reason: Optional[str] = None  # why the pending garbage run was rejected
+        # --summary's counter (capture.counting), when the C speed-up may count packets instead of
+        # building them: ``state`` for the C code, ``hand(events)`` for the events before each run it
+        # counts. None: every packet is an event.
+        self.counting: Any = None
 
     @property
     def buffered(self) -> int:
@@ -156,11 +160,21 @@ class StreamParser:
         pos = 0  # start of unconsumed bytes (garbage run so far: buf[pos:scan])
         scan = 0
         take_frames = accel.take_frames
+        counting = self.counting if take_frames is not None else None
+        count_frames = accel.count_frames
         while True:
             if scan == pos and take_frames is not None:
                 # the C speed-up takes the run of clean packets starting here; anything
-                # else (garbage, bad header or CRC, a packet not complete) comes below
-                taken = take_frames(buf, pos, base, max_length, events)
+                # else (garbage, bad header or CRC, a packet not complete) comes below.
+                # With ``counting`` (capture.counting) it counts the common ones instead.
+                if counting is not None:
+                    if events:  # the counter takes these now, so that what follows is counted after them
+                        counting.hand(events)
+                        events = []
+                        append = events.append
+                    taken = count_frames(buf, pos, base, max_length, events, counting.state)
+                else:
+                    taken = take_frames(buf, pos, base, max_length, events)
                 if taken != pos:
                     pos = scan = taken
                     self._reason = None

@@ -201,6 +201,8 @@ class _Build:
         self.SOURCE_HASH = source_hash
         self.configured = False
         self.take_frames = lambda *args: 0
+        self.count_frames = lambda *args: 0
+        self.configure_counting = lambda *args: None
 
     def configure(self, *_):
         self.configured = True
@@ -209,7 +211,7 @@ class _Build:
 def test_a_build_of_these_sources_is_trusted(monkeypatch):
     build = _Build(accel.source_hash(accel.PARSER_SOURCES))
     _reload_with(monkeypatch, build)
-    assert build.configured and accel.take_frames is build.take_frames
+    assert build.configured and accel.take_frames is build.take_frames and accel.count_frames is build.count_frames
 
 
 def test_a_build_from_other_sources_is_not_trusted(monkeypatch, tmp_path):
