@@ -290,24 +290,16 @@ def loop_ns() -> float:
 MEMORY_CHILD = """
 import resource, sys
 sys.path.insert(0, sys.argv[1])
-from dxlcli.capture import iter_records, open_capture
-from dxlcli.capture.decode import decode_chunks
-from dxlcli.capture.summary import CaptureSummary
-from dxlcli.ops.capture_io import relaxed_gc
-from dxlcli.ops.entry_json import entry_json as dumps
-with open(sys.argv[2], "rb") as handle, relaxed_gc():
-    capture = open_capture(handle, "auto", sys.argv[2])
-    n = 0
-    if sys.argv[3] == "summary":
-        totals = CaptureSummary()
-        for record in iter_records(capture.chunks()):
-            totals.add(record)
-            n += 1
-    else:
-        out = open("/dev/null", "w")
-        for entry in decode_chunks(capture.chunks()):
-            out.write(dumps(entry) + "\\n")
-            n += 1
+from dxlcli.cli.cmd_frame import entry_writer
+from dxlcli.ops.frame_decode import decode_source, open_source
+from dxlcli.ops.naming import stream_namer
+summary = sys.argv[3] == "summary"
+writer = entry_writer("jsonl")
+writer.out = open("/dev/null", "w")
+source = open_source((), sys.argv[2], "auto")
+run = decode_source(source, writer.write, stream_namer(), None, summary=summary, texts=writer)
+n = run.seen
+writer.close()
 peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
 try:  # ru_maxrss survives exec on Linux (it counts the forking parent): prefer this process's own high-water mark
     with open("/proc/self/status") as status:
@@ -407,7 +399,7 @@ def main() -> None:
     if not args.skip_memory:
         if streams[-1] != "mixed":
             data = realistic_stream(int(args.mb * 1e6))
-        print("memory (peak RSS of a child process decoding a file, streaming; json = entries built and serialised):")
+        print("memory (peak RSS of a child process running `frame decode --summary` or `--format jsonl` on a file):")
         big = args.memory_mb
         memory([("summary", 2), ("summary", big), ("json", 2), ("json", max(2, big // 5))], data)
 

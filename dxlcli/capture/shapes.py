@@ -38,6 +38,7 @@ from dxlcli.protocol import Frame, Instruction, InstructionPacket, StatusPacket
 SHAPE_LIMIT = 4096  # shapes kept; past it the cache starts over (a stream of ever new shapes gains nothing from it)
 _SYNC_WRITE = int(Instruction.SYNC_WRITE)
 _READ_CODES = frozenset(int(code) for code in (Instruction.READ, Instruction.SYNC_READ, Instruction.BULK_READ))
+_DECODED_BY_REQUEST = _READ_CODES | {int(Instruction.PING)}  # a status answering these is read in the light of the request
 _JSON_WHOLE = re.compile(r'"\\u0000([^\\]+)\\u0000"')  # a marker that is a whole JSON value (quotes included)
 _JSON_INNER = re.compile(r"\\u0000([^\\]+)\\u0000")  # a marker inside a JSON string
 _MARK = re.compile("\x00([^\x00]+)\x00")  # a marker in text
@@ -109,6 +110,7 @@ class _Template:
 # names of the values a record of each kind gives, in the order _values gives them
 _REPLY = ("offset", "time", "params", "raw", "value", "item_value", "unit_value", "shown", "reply_to", "latency", "index")
 _REQUEST = ("offset", "time", "index", "replies")
+_STATUS = ("offset", "time", "reply_to", "latency", "index")
 _WRITE_BASE = ("offset", "time", "params", "raw", "index")
 _WRITE_EACH = ("data", "value", "item_value", "unit_value", "shown")  # per write of a Sync Write: data0, value0, ...
 _LISTS = {"replies"}
@@ -236,6 +238,7 @@ class _WriteShape:
 
 
 _MISSING = object()
+_SEEN = object()  # a request or Sync Write shape met once: its template is made the second time
 
 
 class ShapeRenderer:
@@ -269,7 +272,7 @@ class ShapeRenderer:
         last_request = layout = None
         for record in records:
             event = record.event
-            new_reply = new_request = new_write = None
+            new_reply = new_request = new_write = new_status = None
             if enabled and event.__class__ is Frame:
                 packet = event.packet
                 cls = packet.__class__
@@ -306,6 +309,20 @@ class ShapeRenderer:
                                     clean = clean and template.clean
                                     self.hits += 1
                                     continue
+                    elif packet.servo_id != 0xFE and (request is None or request.instruction not in _DECODED_BY_REQUEST):
+                        # a status whose fields are its own bytes' (a Write's acknowledgement): its bytes are its shape
+                        key = (event.raw, request is None, record.reply_to is None, record.unsolicited, record.time is None,
+                               record.latency_s is None)
+                        template = requests.get(key, _MISSING)
+                        if template is _MISSING:
+                            self._keep(requests, key, _SEEN)
+                        elif template is _SEEN:
+                            new_status = key
+                        elif template is not None:
+                            append(template.fill((event.offset, record.time, record.reply_to, record.latency_s, record.index)))
+                            clean = clean and template.clean
+                            self.hits += 1
+                            continue
                 elif cls is InstructionPacket and packet.instruction == _SYNC_WRITE:
                     params = packet.params
                     size = len(params)
@@ -313,7 +330,9 @@ class ShapeRenderer:
                     if 0 < length <= 8 and (size - 4) % (length + 1) == 0 and record.retry_of is None:
                         key = (params[:4], params[4 :: length + 1], event.stuffed, record.time is None, version)
                         shape = writes.get(key, _MISSING)
-                        if shape is _MISSING:
+                        if shape is _MISSING:  # a template pays from the second time a shape is met
+                            self._keep(writes, key, _SEEN)
+                        elif shape is _SEEN:
                             new_write = key
                         elif shape is not None:
                             values = [event.offset, record.time, params.hex(" ").upper(), event.raw.hex(" ").upper(), record.index]
@@ -333,7 +352,9 @@ class ShapeRenderer:
                 elif cls is InstructionPacket and record.retry_of is None and not record.missing:
                     key = (event.raw, record.time is None, version)
                     template = requests.get(key, _MISSING)
-                    if template is _MISSING:
+                    if template is _MISSING:  # a Write's bytes change with its value: most are met once
+                        self._keep(requests, key, _SEEN)
+                    elif template is _SEEN:
                         new_request = key
                     elif template is not None:
                         append(template.fill((event.offset, record.time, record.index, _replies_json(record.replies))))
@@ -351,6 +372,8 @@ class ShapeRenderer:
                 self._request_template(new_request, entry, text, is_clean)
             elif new_write is not None:
                 self._write_template(new_write, record, entry, text, is_clean)
+            elif new_status is not None:
+                self._status_template(new_status, entry, text, is_clean)
             if namer is not None and getattr(namer, "version", 0) != version:
                 version = namer.version  # a ping reply taught the namer a model: the names of what follows may change
         return out, clean
@@ -371,6 +394,14 @@ class ShapeRenderer:
         marked["replies"] = _Marker("replies")
         values = (entry["offset"], entry["time"], entry["index"], _replies_json(entry["replies"]))
         self._keep(self._requests, key, self._checked(marked, _REQUEST, general, values, clean))
+
+    def _status_template(self, key: tuple, entry: Entry, general: str, clean: bool) -> None:
+        marked = dict(entry)
+        for name, field in (("offset", "offset"), ("time", "time"), ("reply_to", "reply_to"), ("latency", "latency_s"), ("index", "index")):
+            if entry.get(field) is not None:
+                marked[field] = _Marker(name)
+        values = (entry["offset"], entry["time"], entry["reply_to"], entry.get("latency_s"), entry["index"])
+        self._keep(self._requests, key, self._checked(marked, _STATUS, general, values, clean))
 
     def _reply_form(self, key: tuple, record: Record, entry: Entry, general: str, clean: bool) -> None:
         """A template for the form of this reply's shape, made from its entry (the shape too, the first time)."""
