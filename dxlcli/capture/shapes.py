@@ -169,35 +169,35 @@ def _source(spec: str, names: Sequence[str], where: str, plain: Sequence[str]) -
     return shaped
 
 
+def _split(text: str, pattern: Any, where: str, names: Sequence[str], plain: Sequence[str], literals: List[str],
+           sources: List[Any]) -> None:
+    """Add ``text``'s literal parts to ``literals`` and the source of each marker ``pattern`` finds to ``sources``."""
+    for at, piece in enumerate(pattern.split(text)):
+        if at % 2:
+            sources.append(_source(piece, names, where, plain))
+            literals.append("")
+        else:
+            literals[-1] += piece
+
+
 def _compile(rendered: str, names: Sequence[str], json: bool, plain: Sequence[str] = ()) -> Tuple[List[str], List[Any]]:
     """``rendered`` (text with markers) as its literal parts and the source of each slot between them."""
     sources: List[Any] = []
     literals: List[str] = [""]
     if not json:
-        for at, piece in enumerate(_MARK.split(rendered)):
-            if at % 2:
-                sources.append(_source(piece, names, "text", plain))
-                literals.append("")
-            else:
-                literals[-1] += piece
+        _split(rendered, _MARK, "text", names, plain, literals, sources)
         return literals, sources
     # whole values ("\u0000offset\u0000" with its quotes), and between them markers inside strings
     for at, piece in enumerate(_JSON_WHOLE.split(rendered)):
-        if at % 2:
-            if _base(piece) in _HEX and piece in names:  # hex needs no escaping: the quotes stay literal
-                sources.append(names.index(piece))
-                literals[-1] += '"'
-                literals.append('"')
-            else:
-                sources.append(_source(piece, names, "json", plain))
-                literals.append("")
-            continue
-        for inner_at, text in enumerate(_JSON_INNER.split(piece)):
-            if inner_at % 2:
-                sources.append(_source(text, names, "in_string", plain))
-                literals.append("")
-            else:
-                literals[-1] += text
+        if not at % 2:
+            _split(piece, _JSON_INNER, "in_string", names, plain, literals, sources)
+        elif _base(piece) in _HEX and piece in names:  # hex needs no escaping: the quotes stay literal
+            sources.append(names.index(piece))
+            literals[-1] += '"'
+            literals.append('"')
+        else:
+            sources.append(_source(piece, names, "json", plain))
+            literals.append("")
     return literals, sources
 
 

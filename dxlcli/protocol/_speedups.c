@@ -319,26 +319,16 @@ implied(const unsigned char *packet, Py_ssize_t params_size, unsigned char *out)
     }
 }
 
+/* servo_id in set (add: set.add(servo_id) instead); -1 on error */
 static int
-in_set(PyObject *set, unsigned int servo_id)
+set_member(PyObject *set, unsigned int servo_id, int add)
 {
     PyObject *key = PyLong_FromUnsignedLong(servo_id);
     if (key == NULL)
         return -1;
-    int found = PySet_Contains(set, key);
+    int result = add ? PySet_Add(set, key) : PySet_Contains(set, key);
     Py_DECREF(key);
-    return found;
-}
-
-static int
-add_to_set(PyObject *set, unsigned int servo_id)
-{
-    PyObject *key = PyLong_FromUnsignedLong(servo_id);
-    if (key == NULL)
-        return -1;
-    int failed = PySet_Add(set, key);
-    Py_DECREF(key);
-    return failed;
+    return result;
 }
 
 /* Close the open exchange (capture.counting.CountingStream._close_fast): count the request, its retry and
@@ -358,7 +348,7 @@ close_exchange(CountState *st, long long *sent, PyObject **slots, long long *siz
         unsigned int missing = st->expected[i];
         int asked = st->is_read;
         if (!asked) {
-            asked = in_set(slots[ST_WRITES], missing);
+            asked = set_member(slots[ST_WRITES], missing, 0);
             if (asked < 0)
                 return -1;
         }
@@ -387,11 +377,11 @@ bytes_at(const unsigned char *data, Py_ssize_t size)
     return PyBytes_FromStringAndSize((const char *)data, size);
 }
 
-/* A Frame of the clean, unstuffed packet buf[p:end], as take_frames builds it. */
+/* A Frame of the clean packet buf[p:end], as take_frames builds it. */
 static PyObject *
-frame_of(const unsigned char *buf, Py_ssize_t p, Py_ssize_t end, Py_ssize_t base)
+frame_of(const unsigned char *buf, Py_ssize_t p, Py_ssize_t end, Py_ssize_t base, int stuffed)
 {
-    PyObject *packet = build_packet(buf, p, end - 2, 0);
+    PyObject *packet = build_packet(buf, p, end - 2, stuffed);
     if (packet == NULL)
         return NULL;
     PyObject *frame = new_instance(frame_type);
@@ -400,7 +390,7 @@ frame_of(const unsigned char *buf, Py_ssize_t p, Py_ssize_t end, Py_ssize_t base
         return NULL;
     }
     if (set_field(frame, s_packet, packet) < 0 || set_field(frame, s_raw, bytes_at(buf + p, end - p)) < 0
-        || set_field(frame, s_offset, PyLong_FromSsize_t(base + p)) < 0 || set_field(frame, s_stuffed, PyBool_FromLong(0)) < 0) {
+        || set_field(frame, s_offset, PyLong_FromSsize_t(base + p)) < 0 || set_field(frame, s_stuffed, PyBool_FromLong(stuffed)) < 0) {
         Py_DECREF(frame);
         return NULL;
     }
@@ -487,7 +477,7 @@ store_state(PyObject *state, CountState *st, const unsigned char *buf, Py_ssize_
     if (st->open) {
         PyObject *frame = st->frame;
         if (frame == NULL)
-            frame = frame_of(buf, st->request_at, st->request_at + st->request_size, base);
+            frame = frame_of(buf, st->request_at, st->request_at + st->request_size, base, 0);
         else
             Py_INCREF(frame);
         PyObject *expected = frame == NULL ? NULL : PyTuple_New(st->expected_count);
@@ -618,7 +608,7 @@ count_frames(PyObject *module, PyObject *args)
             count++;
             index++;
             st.answered++;
-            if (!st.is_read && add_to_set(slots[ST_WRITES], servo_id) < 0)
+            if (!st.is_read && set_member(slots[ST_WRITES], servo_id, 1) < 0)
                 goto done;
             if (st.answered == st.expected_count) {
                 if (close_exchange(&st, sent, slots, &size, &count) < 0)
@@ -691,18 +681,9 @@ done:
     /* stopped at a clean packet this does not count: that one packet becomes an event, and the parser
      * hands it to the Python code before anything after it is counted */
     Py_DECREF(result);
-    PyObject *packet = build_packet(buf, pos, clean_end - 2, clean_stuffed);
-    if (packet == NULL)
-        return NULL;
-    PyObject *frame = new_instance(frame_type);
-    if (frame == NULL) {
-        Py_DECREF(packet);
-        return NULL;
-    }
-    if (set_field(frame, s_packet, packet) < 0 || set_field(frame, s_raw, bytes_at(buf + pos, clean_end - pos)) < 0
-        || set_field(frame, s_offset, PyLong_FromSsize_t(base + pos)) < 0
-        || set_field(frame, s_stuffed, PyBool_FromLong(clean_stuffed)) < 0 || PyList_Append(events, frame) < 0) {
-        Py_DECREF(frame);
+    PyObject *frame = frame_of(buf, pos, clean_end, base, clean_stuffed);
+    if (frame == NULL || PyList_Append(events, frame) < 0) {
+        Py_XDECREF(frame);
         return NULL;
     }
     Py_DECREF(frame);
