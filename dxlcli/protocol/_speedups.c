@@ -165,6 +165,54 @@ fail:
 }
 
 static PyObject *
+bytes_at(const unsigned char *data, Py_ssize_t size)
+{
+    return PyBytes_FromStringAndSize((const char *)data, size);
+}
+
+/* A Frame of the clean packet buf[p:end], as take_frames builds it. */
+static PyObject *
+frame_of(const unsigned char *buf, Py_ssize_t p, Py_ssize_t end, Py_ssize_t base, int stuffed)
+{
+    PyObject *packet = build_packet(buf, p, end - 2, stuffed);
+    if (packet == NULL)
+        return NULL;
+    PyObject *frame = new_instance(frame_type);
+    if (frame == NULL) {
+        Py_DECREF(packet);
+        return NULL;
+    }
+    if (set_field(frame, s_packet, packet) < 0 || set_field(frame, s_raw, bytes_at(buf + p, end - p)) < 0
+        || set_field(frame, s_offset, PyLong_FromSsize_t(base + p)) < 0 || set_field(frame, s_stuffed, PyBool_FromLong(stuffed)) < 0) {
+        Py_DECREF(frame);
+        return NULL;
+    }
+    return frame;
+}
+
+/* Where the clean packet at buf[p] ends (header, ID, length and CRC good, all of it in buf[0:n]), with
+ * *stuffed set; -1 when buf[p] starts no such packet (the Python parser says why). */
+static Py_ssize_t
+clean_packet_end(const unsigned char *buf, Py_ssize_t p, Py_ssize_t n, Py_ssize_t max_length, int *stuffed)
+{
+    if (p + 8 > n || buf[p] != 0xFF || buf[p + 1] != 0xFF || buf[p + 2] != 0xFD || buf[p + 3] != 0x00)
+        return -1;
+    unsigned int servo_id = buf[p + 4], instruction = buf[p + 7];
+    Py_ssize_t length = (Py_ssize_t)buf[p + 5] | ((Py_ssize_t)buf[p + 6] << 8);
+    if (servo_id == 0xFD || servo_id == 0xFF || length < 3 || (length < 4 && instruction == 0x55) || length > max_length)
+        return -1;
+    Py_ssize_t end = p + 7 + length;
+    if (end > n)
+        return -1;
+    Py_ssize_t stop = end - 2;
+    if (crc16(buf + p, stop - p) != ((unsigned int)buf[stop] | ((unsigned int)buf[stop + 1] << 8)))
+        return -1;
+    /* a Fast Sync/Bulk Read reply (status from 0xFE) is sent unstuffed */
+    *stuffed = !(instruction == 0x55 && servo_id == 0xFE) && has_stuffing(buf + p + 7, stop - (p + 7));
+    return end;
+}
+
+static PyObject *
 take_frames(PyObject *module, PyObject *args)
 {
     (void)module;
@@ -185,39 +233,13 @@ take_frames(PyObject *module, PyObject *args)
     }
     for (;;) {
         Py_ssize_t p = pos;
-        if (p + 8 > n)
+        int stuffed;
+        Py_ssize_t end = clean_packet_end(buf, p, n, max_length, &stuffed);
+        if (end < 0)
             break;
-        if (buf[p] != 0xFF || buf[p + 1] != 0xFF || buf[p + 2] != 0xFD || buf[p + 3] != 0x00)
-            break;
-        unsigned int servo_id = buf[p + 4];
-        unsigned int instruction = buf[p + 7];
-        Py_ssize_t length = (Py_ssize_t)buf[p + 5] | ((Py_ssize_t)buf[p + 6] << 8);
-        if (servo_id == 0xFD || servo_id == 0xFF)
-            break;
-        if (length < 3 || (length < 4 && instruction == 0x55) || length > max_length)
-            break;
-        Py_ssize_t end = p + 7 + length;
-        if (end > n)
-            break;
-        Py_ssize_t stop = end - 2;
-        if (crc16(buf + p, stop - p) != ((unsigned int)buf[stop] | ((unsigned int)buf[stop + 1] << 8)))
-            break;
-        /* a Fast Sync/Bulk Read reply (status from 0xFE) is sent unstuffed */
-        int stuffed = !(instruction == 0x55 && servo_id == 0xFE) && has_stuffing(buf + p + 7, stop - (p + 7));
-        PyObject *packet = build_packet(buf, p, stop, stuffed);
-        if (packet == NULL)
-            return NULL;
-        PyObject *frame = new_instance(frame_type);
-        if (frame == NULL) {
-            Py_DECREF(packet);
-            return NULL;
-        }
-        if (set_field(frame, s_packet, packet) < 0  /* steals packet */
-            || set_field(frame, s_raw, PyBytes_FromStringAndSize((const char *)buf + p, end - p)) < 0
-            || set_field(frame, s_offset, PyLong_FromSsize_t(base + p)) < 0
-            || set_field(frame, s_stuffed, PyBool_FromLong(stuffed)) < 0
-            || PyList_Append(events, frame) < 0) {
-            Py_DECREF(frame);
+        PyObject *frame = frame_of(buf, p, end, base, stuffed);
+        if (frame == NULL || PyList_Append(events, frame) < 0) {
+            Py_XDECREF(frame);
             return NULL;
         }
         Py_DECREF(frame);
@@ -369,32 +391,6 @@ close_exchange(CountState *st, long long *sent, PyObject **slots, long long *siz
     st->last_index = st->request_index;
     st->open = 0;
     return 0;
-}
-
-static PyObject *
-bytes_at(const unsigned char *data, Py_ssize_t size)
-{
-    return PyBytes_FromStringAndSize((const char *)data, size);
-}
-
-/* A Frame of the clean packet buf[p:end], as take_frames builds it. */
-static PyObject *
-frame_of(const unsigned char *buf, Py_ssize_t p, Py_ssize_t end, Py_ssize_t base, int stuffed)
-{
-    PyObject *packet = build_packet(buf, p, end - 2, stuffed);
-    if (packet == NULL)
-        return NULL;
-    PyObject *frame = new_instance(frame_type);
-    if (frame == NULL) {
-        Py_DECREF(packet);
-        return NULL;
-    }
-    if (set_field(frame, s_packet, packet) < 0 || set_field(frame, s_raw, bytes_at(buf + p, end - p)) < 0
-        || set_field(frame, s_offset, PyLong_FromSsize_t(base + p)) < 0 || set_field(frame, s_stuffed, PyBool_FromLong(stuffed)) < 0) {
-        Py_DECREF(frame);
-        return NULL;
-    }
-    return frame;
 }
 
 /* Read the state list the Python code keeps (counting.py, CountingStream._state) into st. */
@@ -580,22 +576,12 @@ count_frames(PyObject *module, PyObject *args)
     int clean_stuffed = 0;
     for (;;) {
         Py_ssize_t p = pos;
-        clean_end = -1;
-        if (p + 8 > n || buf[p] != 0xFF || buf[p + 1] != 0xFF || buf[p + 2] != 0xFD || buf[p + 3] != 0x00)
+        clean_end = clean_packet_end(buf, p, n, max_length, &clean_stuffed);
+        if (clean_end < 0)
             break;
+        /* the packet is clean: one this does not count is built as an event (see below) */
+        Py_ssize_t end = clean_end, stop = end - 2;
         unsigned int servo_id = buf[p + 4], instruction = buf[p + 7];
-        Py_ssize_t length = (Py_ssize_t)buf[p + 5] | ((Py_ssize_t)buf[p + 6] << 8);
-        if (servo_id == 0xFD || servo_id == 0xFF || length < 3 || (length < 4 && instruction == 0x55) || length > max_length)
-            break;
-        Py_ssize_t end = p + 7 + length;
-        if (end > n)
-            break;
-        Py_ssize_t stop = end - 2;
-        if (crc16(buf + p, stop - p) != ((unsigned int)buf[stop] | ((unsigned int)buf[stop + 1] << 8)))
-            break;
-        /* from here on the packet is clean: one this does not count is built as an event (see below) */
-        clean_end = end;
-        clean_stuffed = !(instruction == 0x55 && servo_id == 0xFE) && has_stuffing(buf + p + 7, stop - (p + 7));
         if (clean_stuffed)
             break;  /* stuffed: left to the Python code */
         if (instruction == 0x55) {
