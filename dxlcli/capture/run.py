@@ -14,6 +14,9 @@ from dxlcli.capture.pairing import Record
 from dxlcli.capture.summary import CaptureSummary
 
 
+TEXTS_AT_ONCE = 512  # records whose texts are written in one go: fewer calls, and the texts held stay small
+
+
 class DecodeRun:
     """Records in, selected entries out, counted: what `frame decode` and `sniff` do with a stream.
 
@@ -100,11 +103,13 @@ class DecodeRun:
         if shapes is None or shapes.render != writer.entry_text:
             shapes = self._shapes = ShapeRenderer(writer.entry_text, writer.mode != "text", self.namer, self.units)
         for records in batches:
-            texts, clean = shapes.texts(records)
+            for start in range(0, len(records), TEXTS_AT_ONCE):  # a 64 KiB chunk holds some 3000 packets
+                part = records[start : start + TEXTS_AT_ONCE] if len(records) > TEXTS_AT_ONCE else records
+                texts, clean = shapes.texts(part)
+                if self.clean and not clean:
+                    self.clean = False
+                writer.write_texts(texts)
             self.seen += len(records)
-            if self.clean and not clean:
-                self.clean = False
-            writer.write_texts(texts)
 
     def summary(self) -> Optional[Dict[str, Any]]:
         return self.totals.document() if self.totals is not None else None
