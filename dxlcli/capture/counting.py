@@ -7,9 +7,15 @@ and no _Exchange for them:
 
 - a good 2.0 instruction: the replies it implies come from a small cache
   keyed by its bytes (RecordStream.request_shape: a control loop sends the
-  same request every cycle),
-  and the open exchange is kept as a few plain values;
+  same request every cycle), and the open exchange is kept as a few plain
+  values;
 - a good 2.0 status that is the reply next in order of that exchange.
+
+With the parser's C speed-up, its ``count_frames`` (protocol/_speedups.c)
+counts the same packets inside the parser's run of clean packets, on this
+stream's own state (a list: ``_FAST`` ... ``_MISSING``), so that no event is
+built for them at all; the parser hands the events it does build to
+``hand`` before each run it counts, so every count is made in stream order.
 
 Anything else goes to the general path, RecordStream's own methods, after
 the open exchange has been handed to it as the Record and _Exchange it

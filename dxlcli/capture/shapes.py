@@ -29,6 +29,7 @@ from __future__ import annotations
 
 import re
 from json.encoder import encode_basestring_ascii
+from operator import itemgetter
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.capture.decode import Entry, _read_layout, entry_is_clean, record_entry
@@ -80,31 +81,32 @@ class _Template:
     """An entry's text with slots, and where each slot's text comes from: a record's values (a tuple, in the
     order of its kind's names) as they are, or shaped by a function (its result appended to the values).
 
-    The text is built by one f-string made for the template: it copies the literal parts and formats the
-    values in one step, with no format to parse per record (a %-format of 450 characters took 3x as long).
-    The f-string's source is the literal parts through repr(), so no text of the template is ever code.
+    The text is a %-format made of the literal parts (``%`` doubled), filled
+    with one ``itemgetter`` call: no Python loop per record. (An f-string
+    made for each template fills twice as fast, but would take ``eval``.)
     """
 
-    __slots__ = ("build", "derived", "clean")
+    __slots__ = ("format", "getter", "derived", "clean")
 
     def __init__(self, literals: Sequence[str], sources: Sequence[Any], names: Sequence[str], clean: bool) -> None:
         self.clean = clean
+        self.format = "%s".join(literal.replace("%", "%%") for literal in literals)
         self.derived = tuple(source for source in sources if callable(source))
-        code, derived_at = [], len(names)
-        for at, literal in enumerate(literals):
-            code.append(literal.replace("{", "{{").replace("}", "}}"))
-            if at < len(sources):
-                source = sources[at]
-                if callable(source):
-                    source, derived_at = derived_at, derived_at + 1
-                code.append(f"{{v[{source}]}}")
-        self.build = eval("lambda v: f" + repr("".join(code)), {"__builtins__": {}})  # noqa: S307 (literals via repr)
+        indices, derived_at = [], len(names)
+        for source in sources:
+            if callable(source):
+                source, derived_at = derived_at, derived_at + 1
+            indices.append(source)
+        if len(indices) > 1:
+            self.getter = itemgetter(*indices)
+        else:  # itemgetter of one index gives the item, not a 1-tuple
+            self.getter = (lambda values: (values[indices[0]],)) if indices else (lambda values: ())
 
     def fill(self, values: tuple) -> str:
         derived = self.derived
         if derived:
             values = values + ((derived[0](values),) if len(derived) == 1 else tuple([shape(values) for shape in derived]))
-        return self.build(values)
+        return self.format % self.getter(values)
 
 
 # names of the values a record of each kind gives, in the order _values gives them
