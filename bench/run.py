@@ -39,7 +39,7 @@ SCRIPTS: List[Tuple[str, str, List[str], List[str]]] = [
     ("10", "bench_scan1.py", ["--repeats", "2"], ["--repeats", "1"]),
 ]
 DECODE = HERE / "bench_decode.py"
-DECODE_ARGS = ["--mb", "5", "--skip-memory"]
+DECODE_ARGS = ["--mb", "2", "--skip-memory"]  # three streams now: 2 MB each keeps figure 8 near a minute
 DECODE_LINE = re.compile(r"^\s+(?P<stage>\S.*?)\s+(?P<seconds>[\d.]+) s\s+(?P<rate>[\d.]+) MB/s")
 BUS_MB_S = 1.05  # 10.5 Mbps at 10 bits a byte
 
