@@ -8,7 +8,11 @@ packet is a template, built once per shape, with slots for what changes:
   entry changes only in offset, time, index and the replies it got;
 - a reply to a read (Read, Sync Read, Bulk Read) of 1-8 bytes is its ID,
   error byte, size, the span asked, stuffing: its values change;
-- a Sync Write is its address, length and IDs: each write's value changes.
+- a Sync Write is its address, length and IDs: each write's value changes;
+- a status read from its own bytes (a Write's acknowledgement) is its bytes.
+
+A request, Sync Write or acknowledgement shape gets its template the second
+time it is met (a Write's bytes change with its value: most are met once).
 
 A shape's key also holds the namer's version (a model learnt from a ping
 reply renames items), whether the record has a time and a latency, and
@@ -109,7 +113,7 @@ class _Template:
         return self.format % self.getter(values)
 
 
-# names of the values a record of each kind gives, in the order _values gives them
+# names of the values a record of each kind gives, in the order ShapeRenderer.texts passes them to fill()
 _REPLY = ("offset", "time", "params", "raw", "value", "item_value", "unit_value", "shown", "reply_to", "latency", "index")
 _REQUEST = ("offset", "time", "index", "replies")
 _STATUS = ("offset", "time", "reply_to", "latency", "index")
