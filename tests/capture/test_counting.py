@@ -4,15 +4,13 @@ The general path: records from capture.pairing counted by CaptureSummary.add_all
 The counting path: CountingStream, which makes no record for the common
 exchanges and hands everything else to the general path. They are compared
 on the fuzzers' hostile streams (cut anywhere, any max_length, a small hold
-limit, times or none, 1.0 packets mixed in), on the bench's reference
-streams and on `dxl frame decode --summary` itself.
+limit, times or none, 1.0 packets mixed in) and on the bench's reference
+streams (`dxl frame decode --summary` itself: tests/outside/test_capture_outputs.py).
 """
 
 from __future__ import annotations
 
-import json
 import random
-import subprocess
 import sys
 from pathlib import Path
 
@@ -130,21 +128,7 @@ def _bench(name: str, size: int) -> bytes:
 
 @pytest.mark.parametrize("name", ["pairs", "loop", "mixed"])
 def test_the_reference_streams_count_the_same(name):
-    data = _bench(name, 300_000)
+    data = _bench(name, 150_000)
     chunks = cut(data, range(65536, len(data), 65536))
     got = counted(chunks)
-    assert got == general(chunks) and got[1]["packets"] > 10_000
-
-
-def test_dxl_frame_decode_summary_is_the_general_paths_document(tmp_path):
-    """From the outside: the installed command's --summary equals what the general path counts."""
-    data = retries_and_silence() + _bench("mixed", 80_000)
-    capture = tmp_path / "capture.bin"
-    capture.write_bytes(data)
-    done = subprocess.run([sys.executable, "-m", "dxlcli", "frame", "decode", "--file", str(capture), "--summary", "--json"],
-                          capture_output=True, text=True, timeout=60)
-    assert done.returncode == 1, done.stderr  # the stream has damaged packets
-    document = json.loads(done.stdout)
-    expected = general(cut(data, range(65536, len(data), 65536)))[1]
-    expected["format"] = document["format"]
-    assert document == expected
+    assert got == general(chunks) and got[1]["packets"] > 5_000

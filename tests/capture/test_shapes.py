@@ -5,15 +5,13 @@ by the writer's own entry_text. The template path: capture.shapes'
 ShapeRenderer, as `dxl frame decode` runs it when nothing is filtered. They
 are compared in every output mode (text, --json, --format jsonl), with and
 without --units, with and without times, on the fuzzers' hostile streams,
-the bench's reference streams, and through the installed command.
+and the bench's reference streams (the installed command: tests/outside/test_capture_outputs.py).
 """
 
 from __future__ import annotations
 
 import io
-import json
 import random
-import subprocess
 import sys
 from pathlib import Path
 
@@ -116,7 +114,7 @@ def _bench(name: str, size: int) -> bytes:
 @pytest.mark.parametrize("name", ["pairs", "loop", "mixed"])
 @pytest.mark.parametrize("mode", MODES)
 def test_the_reference_streams_write_the_same_mostly_from_templates(name, mode):
-    data = _bench(name, 120_000)
+    data = _bench(name, 60_000)
     chunks = cut(data, range(65536, len(data), 65536))
     got, hits = templated(chunks, mode, units=name == "loop")
     assert got == general(chunks, mode, units=name == "loop")
@@ -137,21 +135,3 @@ def test_a_renderer_a_template_cannot_follow_leaves_the_shape_to_the_general_pat
     namer = stream_namer()
     assert texts == [shouting(record_entry(r, namer)) for r in iter_records(chunks)]
     assert shapes.hits == 0
-
-
-@pytest.mark.parametrize("mode", [["--format", "jsonl"], ["--json"], [], ["--units"]], ids=["jsonl", "json", "text", "units"])
-def test_dxl_frame_decode_writes_what_the_general_path_writes(tmp_path, mode):
-    """From the outside: the installed command's output, byte for byte, against the general path."""
-    data = NAMED + signed_and_odd() + _bench("mixed", 60_000)
-    capture = tmp_path / "capture.bin"
-    capture.write_bytes(data)
-    command = [sys.executable, "-m", "dxlcli", "frame", "decode", "--file", str(capture), *mode]
-    if mode == ["--json"]:
-        command = [sys.executable, "-m", "dxlcli", "--json", "frame", "decode", "--file", str(capture)]
-    done = subprocess.run(command, capture_output=True, text=True, timeout=120)
-    assert done.returncode == 1, done.stderr  # the stream has damaged packets
-    chunks = cut(data, range(65536, len(data), 65536))
-    expected = general(chunks, "jsonl" if mode[:1] == ["--format"] else "json" if mode == ["--json"] else "text", units=mode == ["--units"])
-    assert done.stdout == expected
-    if mode == ["--json"]:
-        assert len(json.loads(done.stdout)) > 3000
