@@ -36,7 +36,7 @@ from json.encoder import encode_basestring_ascii
 from operator import itemgetter
 from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
-from dxlcli.capture.decode import Entry, _read_layout, entry_is_clean, record_entry
+from dxlcli.capture.decode import Entry, _read_layout, _shown, entry_is_clean, record_entry
 from dxlcli.capture.pairing import Record
 from dxlcli.protocol import Frame, Instruction, InstructionPacket, StatusPacket
 
@@ -212,11 +212,6 @@ def _replies_json(replies: List[int]) -> str:
     if len(replies) == 1:
         return f"[{replies[0]}]"
     return "[" + ",".join(map(str, replies)) + "]"
-
-
-def _shown(item_value: Any, unit_value: Any, unit: Optional[str]) -> str:
-    """A value as a summary line shows it (capture.decode._label_and_shown)."""
-    return f"{item_value} ({unit_value:g} {unit})" if unit_value is not None else str(item_value)
 
 
 class _ReplyShape:
@@ -427,7 +422,7 @@ class ShapeRenderer:
         item_value = fields.get("item_value", value)
         unit_value = fields.get("value_in_unit")
         same = item_value == value
-        shown = _shown(item_value, unit_value, shape.unit)
+        shown = _shown(fields)
         if not isinstance(value, int) or not entry["summary"].endswith(" = " + shown):
             shape.templates[same] = None
             return
@@ -481,7 +476,7 @@ class ShapeRenderer:
             value = write.get("value")
             item_value = write.get("item_value", value)
             unit_value = write.get("value_in_unit")
-            shown = _shown(item_value, unit_value, shape.unit)
+            shown = _shown(write)
             if not isinstance(value, int) or not segments[i].endswith(" = " + shown):
                 return
             if shape.unit is not None and encode_basestring_ascii(shape.unit)[1:-1] != shape.unit:
