@@ -31,7 +31,7 @@ capture.
 from __future__ import annotations
 
 from array import array
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, List, Optional, Tuple
 
 from dxlcli.capture.pairing import _ANY, _READS, _REPLY_OF, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, _Exchange, Record, RecordStream
 from dxlcli.capture.protocols import Protocol, may_mix
@@ -82,8 +82,10 @@ class CountingStream(RecordStream):
         self._fast: _Open = None
         self._state: Optional[list] = None  # the C speed-up's state (_c_state), when it counts
         self._hook: Optional[_Hook] = None  # what the parser is given: that state and ``hand``
-        self._sent_fast: Dict[int, int] = {}  # ID << 8 | instruction -> instructions, until merged
-        self._status_fast: Dict[int, int] = {}  # ID << 8 | error -> statuses answering in order, until merged
+        # counts of both the Python and the C counting, until merged: [ID << 8 | instruction] -> instructions,
+        # [ID << 8 | error] -> statuses answering in order
+        self._sent_counts = array("q", bytes(8 << 16))
+        self._status_counts = array("q", bytes(8 << 16))
 
     # ------------------------------------------------------------ input
     def feed(self, data: bytes, marks: Optional[List[Tuple[int, float]]] = None) -> List[Record]:
@@ -135,7 +137,7 @@ class CountingStream(RecordStream):
             if _configure() is None:
                 return None
             totals = self.totals
-            self._state = [None, None, 0, 0, 0, array("q", bytes(8 << 16)), array("q", bytes(8 << 16)), self._answers_writes,
+            self._state = [None, None, 0, 0, 0, self._sent_counts, self._status_counts, self._answers_writes,
                            totals._retries, totals._missing]
             self._hook = _Hook(self._state, self.hand)
         return self._state
@@ -157,7 +159,7 @@ class CountingStream(RecordStream):
             self._count(RecordStream._push(self, events))
             return []
         general: List[Record] = []  # records the general path made, counted below
-        sent, status, shapes = self._sent_fast, self._status_fast, self._shapes
+        sent, status, shapes = self._sent_counts, self._status_counts, self._shapes
         answers_writes = self._answers_writes
         fast = self._fast
         if fast is not None:
@@ -174,7 +176,7 @@ class CountingStream(RecordStream):
                     if (request is not None and answered < len(expected) and expected[answered] == packet.servo_id
                             and packet.error & 0x7F != CRC_ERROR):
                         key = packet.servo_id << 8 | packet.error
-                        status[key] = status.get(key, 0) + 1
+                        status[key] += 1
                         size += len(event.raw)
                         index += 1
                         taken += 1
@@ -183,7 +185,7 @@ class CountingStream(RecordStream):
                             answers_writes.add(packet.servo_id)
                         if answered == len(expected):  # every reply in: the exchange closes
                             key = request.packet.servo_id << 8 | request.packet.instruction
-                            sent[key] = sent.get(key, 0) + 1
+                            sent[key] += 1
                             if retry:
                                 self.totals._retries[request.packet.servo_id] += 1
                             last = (request.raw, False, request_index)
@@ -210,7 +212,7 @@ class CountingStream(RecordStream):
                             size += len(raw)
                             taken += 1
                             key = packet.servo_id << 8 | packet.instruction
-                            sent[key] = sent.get(key, 0) + 1
+                            sent[key] += 1
                             if retry:
                                 self.totals._retries[packet.servo_id] += 1
                             last = (raw, False, index)
@@ -235,7 +237,7 @@ class CountingStream(RecordStream):
         """Close the exchange counted here before all its replies came (as RecordStream._close): the new ``_last``."""
         packet = request.packet
         key = packet.servo_id << 8 | packet.instruction
-        self._sent_fast[key] = self._sent_fast.get(key, 0) + 1
+        self._sent_counts[key] += 1
         totals = self.totals
         totals.bytes += len(request.raw)
         self.count += 1
@@ -278,19 +280,11 @@ class CountingStream(RecordStream):
 
     def _merge(self) -> None:
         """Hand the counts kept here by small integer keys to the summary's own counters."""
-        sent, status = self.totals._sent, self.totals._status
-        for key, count in self._sent_fast.items():
-            sent[(key >> 8, key & 0xFF)] += count
-        for key, count in self._status_fast.items():
-            status[(key >> 8, key & 0xFF, False)] += count
-        self._sent_fast.clear()
-        self._status_fast.clear()
-        if self._state is not None:  # the C speed-up's: an array of 65536 counts each
-            for counts, into, extra in ((self._state[_SENT], sent, ()), (self._state[_STATUS], status, (False,))):
-                for key, count in enumerate(counts):
-                    if count:
-                        into[(key >> 8, key & 0xFF) + extra] += count
-                        counts[key] = 0
+        for counts, into, extra in ((self._sent_counts, self.totals._sent, ()), (self._status_counts, self.totals._status, (False,))):
+            for key, count in enumerate(counts):
+                if count:
+                    into[(key >> 8, key & 0xFF) + extra] += count
+                    counts[key] = 0
 
 
 def count_chunks(chunks: Any, totals: CaptureSummary, max_length: int = CAPTURE_MAX_LENGTH, protocol: Protocol = 2,
