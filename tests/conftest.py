@@ -109,8 +109,8 @@ def both_parsers(request):
 
     if request.param == "c" and accel.take_frames is None:
         pytest.skip(f"C speed-up not in use: {accel.why_not}")
-    saved = accel.take_frames
+    saved = accel.take_frames, accel.fill_template
     if request.param == "python":
-        accel.take_frames = None
+        accel.take_frames = accel.fill_template = None
     yield request.param
-    accel.take_frames = saved
+    accel.take_frames, accel.fill_template = saved

@@ -94,21 +94,34 @@ class DecodeRun:
         """Every record is shown, nothing counted: what write_batches is for."""
         return self.show and not self.selected.active and self.totals is None
 
-    def write_batches(self, batches: Iterable[List[Record]], writer: Any) -> None:
-        """Every record shown, a batch at a time, to ``writer`` (``entry_text``, ``write_texts``, ``mode``): the
-        repeated shapes from templates (capture.shapes), the rest by the writer's own ``entry_text``."""
+    def _shape_renderer(self, writer: Any) -> Any:
         from dxlcli.capture.shapes import ShapeRenderer
 
         shapes = self._shapes
         if shapes is None or shapes.render != writer.entry_text:
             shapes = self._shapes = ShapeRenderer(writer.entry_text, writer.mode != "text", self.namer, self.units)
+        return shapes
+
+    def write_chunks(self, chunks: Any, writer: Any, max_length: int, protocol: Any = 2, byte_s: Optional[float] = None) -> None:
+        """Every record of a whole capture of ``(bytes, marks)`` chunks shown (``shows_all`` runs) to ``writer``
+        (``entry_text``, ``write_texts``, ``mode``): the common exchanges written from templates with no record
+        made (capture.templated), the rest as write_batches writes them."""
+        from dxlcli.capture.templated import write_chunks
+
+        shapes = self._shape_renderer(writer)
+        self.seen += write_chunks(chunks, shapes, writer.write_texts, max_length, protocol, byte_s)
+        self.clean = self.clean and shapes.clean
+
+    def write_batches(self, batches: Iterable[List[Record]], writer: Any) -> None:
+        """Every record shown, a batch at a time, to ``writer`` (``entry_text``, ``write_texts``, ``mode``): the
+        repeated shapes from templates (capture.shapes), the rest by the writer's own ``entry_text``."""
+        shapes = self._shape_renderer(writer)
         for records in batches:
             for start in range(0, len(records), TEXTS_AT_ONCE):  # a 64 KiB chunk holds some 3000 packets
                 part = records[start : start + TEXTS_AT_ONCE] if len(records) > TEXTS_AT_ONCE else records
-                texts, clean = shapes.texts(part)
-                if self.clean and not clean:
+                writer.write_texts(shapes.texts(part))
+                if self.clean and not shapes.clean:
                     self.clean = False
-                writer.write_texts(texts)
             self.seen += len(records)
 
     def summary(self) -> Optional[Dict[str, Any]]:

@@ -38,7 +38,7 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.capture.decode import Entry, _read_layout, _shown, entry_is_clean, record_entry
 from dxlcli.capture.pairing import Record
-from dxlcli.protocol import Frame, Instruction, InstructionPacket, StatusPacket
+from dxlcli.protocol import Frame, Instruction, InstructionPacket, StatusPacket, accel
 
 SHAPE_LIMIT = 4096  # shapes kept; past it the cache starts over (a stream of ever new shapes gains nothing from it)
 _SYNC_WRITE = int(Instruction.SYNC_WRITE)
@@ -85,32 +85,102 @@ class _Template:
     """An entry's text with slots, and where each slot's text comes from: a record's values (a tuple, in the
     order of its kind's names) as they are, or shaped by a function (its result appended to the values).
 
-    The text is a %-format made of the literal parts (``%`` doubled), filled
-    with one ``itemgetter`` call: no Python loop per record. (An f-string
-    made for each template fills twice as fast, but would take ``eval``.)
+    Two forms of the same text. ``fill`` takes the values with hex fields as
+    text ("FF FD 00"). ``fill_bytes`` takes them as bytes, for the C speed-up's
+    ``fill_template`` (protocol/_speedups.c), which writes bytes as hex itself
+    (a hex field cut at byte bounds, such as a CRC's ``raw[-5:]``, is a slot
+    of its own there, not a function) and copies the literal parts and each
+    value's text into one string. Without the speed-up, ``fill``'s text is a
+    %-format made of the literal parts (``%`` doubled), filled with one
+    ``itemgetter`` call: no Python loop per record. (An f-string made for each
+    template fills twice as fast as the %-format, but would take ``eval``.)
     """
 
-    __slots__ = ("format", "getter", "derived", "clean")
+    __slots__ = ("format", "getter", "derived", "clean", "literals", "indices", "bytes_indices", "bytes_derived")
 
     def __init__(self, literals: Sequence[str], sources: Sequence[Any], names: Sequence[str], clean: bool) -> None:
         self.clean = clean
+        self.literals = tuple(literals)
         self.format = "%s".join(literal.replace("%", "%%") for literal in literals)
-        self.derived = tuple(source for source in sources if callable(source))
-        indices, derived_at = [], len(names)
+        indices: List[int] = []
+        derived: List[Any] = []
+        bytes_indices: List[Any] = []
+        bytes_derived: List[Any] = []
         for source in sources:
-            if callable(source):
-                source, derived_at = derived_at, derived_at + 1
-            indices.append(source)
+            if source.__class__ is int:
+                indices.append(source)
+                bytes_indices.append(source)
+                continue
+            indices.append(len(names) + len(derived))
+            derived.append(source)
+            if source.__class__ is _HexCut:
+                bytes_indices.append((source.at, source.start, source.stop))
+            else:
+                bytes_indices.append(len(names) + len(bytes_derived))
+                bytes_derived.append(source)
+        self.indices, self.derived = tuple(indices), tuple(derived)
+        self.bytes_indices, self.bytes_derived = tuple(bytes_indices), tuple(bytes_derived)
         if len(indices) > 1:
             self.getter = itemgetter(*indices)
         else:  # itemgetter of one index gives the item, not a 1-tuple
             self.getter = (lambda values: (values[indices[0]],)) if indices else (lambda values: ())
 
     def fill(self, values: tuple) -> str:
+        """The text for ``values``, hex fields as text."""
         derived = self.derived
         if derived:
             values = values + ((derived[0](values),) if len(derived) == 1 else tuple([shape(values) for shape in derived]))
+        fill = accel.fill_template
+        if fill is not None:  # the C speed-up's: the literals copied in, no format scanned
+            return fill(self.literals, self.indices, values)
         return self.format % self.getter(values)
+
+    def fill_bytes(self, values: tuple) -> str:
+        """The text for ``values``, hex fields as bytes (only with the C speed-up's fill_template)."""
+        derived = self.bytes_derived
+        if derived:
+            values = values + tuple([shape(values) for shape in derived])
+        return accel.fill_template(self.literals, self.bytes_indices, values)
+
+
+class _HexCut:
+    """A slot showing part of a hex field, cut at byte bounds (``raw[-5:]``: the last two bytes): as text, a
+    function of the values; as bytes, the C filler's own (index, start, stop)."""
+
+    __slots__ = ("at", "cut", "start", "stop")
+
+    def __init__(self, at: int, cut: slice, start: Optional[int], stop: Optional[int]) -> None:
+        self.at, self.cut, self.start, self.stop = at, cut, start, stop
+
+    def __call__(self, values: tuple) -> str:
+        return _hex_text(values[self.at])[self.cut]
+
+
+def _hex_text(value: Any) -> Any:
+    """A hex field's text, from bytes or already text."""
+    return value.hex(" ").upper() if value.__class__ is bytes else value
+
+
+def _byte_bounds(cut: slice) -> Optional[Tuple[Optional[int], Optional[int]]]:
+    """The byte slice that a cut of a hex text ("AA BB CC") takes, when it cuts at byte bounds; else None."""
+    start, stop = cut.start, cut.stop
+    if start is None or start == 0:
+        byte_start = None
+    elif start > 0 and start % 3 == 0:
+        byte_start = start // 3
+    elif start < 0 and -start % 3 == 2:
+        byte_start = -((-start + 1) // 3)
+    else:
+        return None
+    if stop is None:
+        byte_stop = None
+    elif stop > 0 and (stop + 1) % 3 == 0:
+        byte_stop = (stop + 1) // 3
+    elif stop < 0 and -stop % 3 == 0:
+        byte_stop = stop // 3
+    else:
+        return None
+    return byte_start, byte_stop
 
 
 # names of the values a record of each kind gives, in the order ShapeRenderer.texts passes them to fill()
@@ -156,16 +226,20 @@ def _source(spec: str, names: Sequence[str], where: str, plain: Sequence[str]) -
     if where == "json":
         if kind in _LISTS or kind in _NUMBERS:  # a list's value is its JSON text already (see _replies_json)
             return at
-        return lambda values: encode_basestring_ascii(values[at])
+        return lambda values: encode_basestring_ascii(_hex_text(values[at]))
     if where == "in_string":
         if kind in plain or kind in _NUMBERS:
             return at
-        return lambda values: encode_basestring_ascii(str(values[at]))[1:-1]
+        return lambda values: encode_basestring_ascii(str(_hex_text(values[at])))[1:-1]
     if times is None and cut is None and not spec_format:
         return at  # f"{value}" is str(value), as the renderer wrote it
+    if kind in _HEX and times is None and not spec_format:
+        bounds = _byte_bounds(cut)
+        if bounds is not None:
+            return _HexCut(at, cut, *bounds)
 
     def shaped(values: tuple) -> str:
-        value = values[at]
+        value = _hex_text(values[at])
         if times is not None:
             value = value * times
         if cut is not None:
@@ -261,15 +335,15 @@ class ShapeRenderer:
         self._requests: Dict[tuple, Optional[_Template]] = {}
         self._writes: Dict[tuple, Optional[_WriteShape]] = {}
         self.hits = 0  # records written from a template (for tests and the benchmark)
+        self.clean = True  # every record written so far was clean (entry_is_clean)
 
-    def texts(self, records: Sequence[Record]) -> Tuple[List[str], bool]:
-        """The output text of each record, and whether every one was clean (entry_is_clean)."""
+    def texts(self, records: Sequence[Record]) -> List[str]:
+        """The output text of each record (``clean`` then says whether every record so far was clean: entry_is_clean)."""
         out: List[str] = []
         append = out.append
-        clean = True
         namer, enabled = self.namer, self.enabled
         version = getattr(namer, "version", 0)
-        replies, requests, writes = self._replies, self._requests, self._writes
+        requests, writes = self._requests, self._writes
         last_request = layout = None
         for record in records:
             event = record.event
@@ -279,77 +353,42 @@ class ShapeRenderer:
                 cls = packet.__class__
                 if cls is StatusPacket:
                     request = record.request
-                    if request is not None and request.__class__ is InstructionPacket and record.reply_to is not None:
-                        params = packet.params
-                        size = len(params)
+                    if (request is not None and request.__class__ is InstructionPacket and record.reply_to is not None
+                            and request.instruction in _READ_CODES):
                         if request is not last_request:
                             last_request = request
-                            layout = _read_layout(request) if request.instruction in _READ_CODES else None
-                        # (a reply from 0xFE is a Fast read's combined one: the general path)
-                        span = layout.get(packet.servo_id) if layout is not None and 0 < size <= 8 and packet.servo_id != 0xFE else None
+                            layout = _read_layout(request)
+                        span = layout.get(packet.servo_id) if layout is not None else None
                         if span is not None:
-                            key = (packet.servo_id, packet.error, size, span, event.stuffed, record.time is None,
-                                   record.latency_s is None, version)
-                            shape = replies.get(key, _MISSING)
-                            if shape is _MISSING:
-                                new_reply = key
-                            elif shape is not None:
-                                value = int.from_bytes(params, "little")
-                                item_value = value - shape.wrap if value & shape.signed_bit else value
-                                template = shape.templates.get(item_value == value, _MISSING)
-                                if template is _MISSING:
-                                    new_reply = key
-                                elif template is not None:
-                                    unit_value = round(item_value * shape.scale, 6) if shape.scale is not None else None
-                                    raw = event.raw.hex(" ").upper()
-                                    append(template.fill((
-                                        event.offset, record.time, raw[27:-6] if not event.stuffed else params.hex(" ").upper(), raw, value,
-                                        item_value, unit_value,
-                                        item_value if unit_value is None else f"{item_value} ({unit_value:g} {shape.unit})", record.reply_to,
-                                        record.latency_s, record.index)))
-                                    clean = clean and template.clean
-                                    self.hits += 1
-                                    continue
+                            text = self.reply_text(event, span, record.time, record.latency_s, record.reply_to, record.index, version)
+                            if text.__class__ is str:
+                                append(text)
+                                continue
+                            new_reply = text
                     elif packet.servo_id != 0xFE and (request is None or request.instruction not in _DECODED_BY_REQUEST):
                         # a status whose fields are its own bytes' (a Write's acknowledgement): its bytes are its shape
-                        key = (event.raw, request is None, record.reply_to is None, record.unsolicited, record.time is None,
-                               record.latency_s is None)
-                        template = requests.get(key, _MISSING)
+                        text = self.ack_text(event, request.instruction if request is not None else None, record.reply_to,
+                                             record.unsolicited, record.time, record.latency_s, record.index)
+                        if text.__class__ is str:
+                            append(text)
+                            continue
+                        template = requests.get(text, _MISSING)
                         if template is _MISSING:
-                            self._keep(requests, key, _SEEN)
+                            self._keep(requests, text, _SEEN)
                         elif template is _SEEN:
-                            new_status = key
-                        elif template is not None:
-                            append(template.fill((event.offset, record.time, record.reply_to, record.latency_s, record.index)))
-                            clean = clean and template.clean
-                            self.hits += 1
-                            continue
+                            new_status = text
                 elif cls is InstructionPacket and packet.instruction == _SYNC_WRITE:
-                    params = packet.params
-                    size = len(params)
-                    length = params[2] | params[3] << 8 if size > 4 else 0
-                    if 0 < length <= 8 and (size - 4) % (length + 1) == 0 and record.retry_of is None:
-                        key = (params[:4], params[4 :: length + 1], event.stuffed, record.time is None, version)
-                        shape = writes.get(key, _MISSING)
-                        if shape is _MISSING:  # a template pays from the second time a shape is met
-                            self._keep(writes, key, _SEEN)
-                        elif shape is _SEEN:
-                            new_write = key
-                        elif shape is not None:
-                            values = [event.offset, record.time, params.hex(" ").upper(), event.raw.hex(" ").upper(), record.index]
-                            at = 5
-                            for signed_bit, wrap, scale, unit in shape.writes:
-                                data = params[at : at + length]
-                                value = int.from_bytes(data, "little")
-                                item_value = value - wrap if value & signed_bit else value
-                                unit_value = round(item_value * scale, 6) if scale is not None else None
-                                values += (data.hex(" ").upper(), value, item_value, unit_value,
-                                           item_value if unit_value is None else f"{item_value} ({unit_value:g} {unit})")
-                                at += length + 1
-                            append(shape.template.fill(tuple(values)))
-                            clean = clean and shape.template.clean
-                            self.hits += 1
+                    if record.retry_of is None:
+                        text = self.write_text(event, record.time, record.index, version)
+                        if text.__class__ is str:
+                            append(text)
                             continue
+                        if text is not None:
+                            shape = writes.get(text, _MISSING)
+                            if shape is _MISSING:  # a template pays from the second time a shape is met
+                                self._keep(writes, text, _SEEN)
+                            elif shape is _SEEN:
+                                new_write = text
                 elif cls is InstructionPacket and record.retry_of is None and not record.missing:
                     key = (event.raw, record.time is None, version)
                     template = requests.get(key, _MISSING)
@@ -359,14 +398,16 @@ class ShapeRenderer:
                         new_request = key
                     elif template is not None:
                         append(template.fill((event.offset, record.time, record.index, _replies_json(record.replies))))
-                        clean = clean and template.clean
+                        if not template.clean:
+                            self.clean = False
                         self.hits += 1
                         continue
             entry = record_entry(record, namer, self.units)
             text = self.render(entry)
             append(text)
             is_clean = entry_is_clean(entry)
-            clean = clean and is_clean
+            if not is_clean:
+                self.clean = False
             if new_reply is not None:
                 self._reply_form(new_reply, record, entry, text, is_clean)
             elif new_request is not None:
@@ -377,7 +418,120 @@ class ShapeRenderer:
                 self._status_template(new_status, entry, text, is_clean)
             if namer is not None and getattr(namer, "version", 0) != version:
                 version = namer.version  # a ping reply taught the namer a model: the names of what follows may change
-        return out, clean
+        return out
+
+    # ------------------------------------------------------------ one record from its template
+    # Each gives the record's text when its shape has a template; else the key its template is kept under
+    # (texts makes it), or None when no template will do.
+    def request_template(self, raw: bytes, version: int) -> Optional[_Template]:
+        """The template of a request with no time, by its bytes, when there is one (capture.templated)."""
+        template = self._requests.get((raw, True, version))
+        return template if template.__class__ is _Template else None
+
+    def request_text(self, template: _Template, event: Frame, time: Optional[float], index: int, replies: str) -> str:
+        """A request's text from its template (``replies``: the JSON list of its reply indices)."""
+        if not template.clean:
+            self.clean = False
+        self.hits += 1
+        return template.fill((event.offset, time, index, replies))
+
+    def reply_text(self, event: Frame, span: Tuple[int, int], time: Optional[float], latency: Optional[float], reply_to: int,
+                   index: int, version: int) -> Any:
+        """A good status answering a read, ``span`` the (address, length) the read asked of its ID."""
+        shape = self.reply_shape(event, span, time, latency, version)
+        if shape.__class__ is not _ReplyShape:
+            return shape
+        text = self.fill_reply(shape, event, time, latency, reply_to, index)
+        if text.__class__ is str:
+            return text
+        return None if text is None else self.reply_key(event, span, time, latency, version)
+
+    @staticmethod
+    def reply_key(event: Frame, span: Tuple[int, int], time: Optional[float], latency: Optional[float], version: int) -> tuple:
+        packet = event.packet
+        return (packet.servo_id, packet.error, len(packet.params), span, event.stuffed, time is None, latency is None, version)
+
+    def reply_shape(self, event: Frame, span: Tuple[int, int], time: Optional[float], latency: Optional[float], version: int) -> Any:
+        """The _ReplyShape of a good read reply; else the key to make it under, or None (no template will do)."""
+        packet = event.packet
+        if not 0 < len(packet.params) <= 8 or packet.servo_id == 0xFE:  # (from 0xFE: a Fast read's combined reply)
+            return None
+        key = self.reply_key(event, span, time, latency, version)
+        shape = self._replies.get(key, _MISSING)
+        return key if shape is _MISSING else shape
+
+    def fill_reply(self, shape: _ReplyShape, event: Frame, time: Optional[float], latency: Optional[float], reply_to: int,
+                   index: int) -> Any:
+        """A read reply's text from its shape's template for its value's form; else that template: None or _MISSING."""
+        params = event.packet.params
+        value = int.from_bytes(params, "little")
+        item_value = value - shape.wrap if value & shape.signed_bit else value
+        template = shape.templates.get(item_value == value, _MISSING)
+        if template.__class__ is not _Template:
+            return template
+        unit_value = round(item_value * shape.scale, 6) if shape.scale is not None else None
+        shown = item_value if unit_value is None else f"{item_value} ({unit_value:g} {shape.unit})"
+        if not template.clean:
+            self.clean = False
+        self.hits += 1
+        fill = accel.fill_template
+        if fill is not None:  # the C filler shows bytes as hex itself
+            values = (event.offset, time, params, event.raw, value, item_value, unit_value, shown, reply_to, latency, index)
+            return template.fill_bytes(values) if template.bytes_derived else fill(template.literals, template.bytes_indices, values)
+        raw = event.raw.hex(" ").upper()
+        return template.fill((event.offset, time, raw[27:-6] if not event.stuffed else params.hex(" ").upper(), raw, value,
+                              item_value, unit_value, shown, reply_to, latency, index))
+
+    def ack_text(self, event: Frame, asked: Optional[int], reply_to: Optional[int], unsolicited: bool, time: Optional[float],
+                 latency: Optional[float], index: int) -> Any:
+        """A status read from its own bytes (a Write's acknowledgement; ``asked``: the instruction of the good request
+        it answers, if any)."""
+        key = (event.raw, asked, reply_to is None, unsolicited, time is None, latency is None)
+        template = self._requests.get(key)
+        if template.__class__ is not _Template:
+            return key
+        if not template.clean:
+            self.clean = False
+        self.hits += 1
+        return template.fill((event.offset, time, reply_to, latency, index))
+
+    def write_text(self, event: Frame, time: Optional[float], index: int, version: int) -> Any:
+        """A Sync Write that retries nothing: its writes of 1-8 bytes are its values."""
+        params = event.packet.params
+        size = len(params)
+        length = params[2] | params[3] << 8 if size > 4 else 0
+        if not 0 < length <= 8 or (size - 4) % (length + 1):
+            return None
+        key = (params[:4], params[4 :: length + 1], event.stuffed, time is None, version)
+        shape = self._writes.get(key)
+        if shape.__class__ is not _WriteShape:
+            return key
+        template = shape.template
+        fill = accel.fill_template
+        as_bytes = fill is not None  # the C filler shows bytes as hex itself
+        if as_bytes:
+            values = [event.offset, time, params, event.raw, index]
+        else:
+            raw = event.raw.hex(" ").upper()
+            params_hex = raw[24:-6] if not event.stuffed else params.hex(" ").upper()
+            values = [event.offset, time, params_hex, raw, index]
+        at = 5
+        for signed_bit, wrap, scale, unit in shape.writes:
+            data = params[at : at + length]
+            value = int.from_bytes(data, "little")
+            item_value = value - wrap if value & signed_bit else value
+            unit_value = round(item_value * scale, 6) if scale is not None else None
+            values += (data if as_bytes else params_hex[3 * at : 3 * (at + length) - 1], value, item_value, unit_value,
+                       item_value if unit_value is None else f"{item_value} ({unit_value:g} {unit})")
+            at += length + 1
+        if not template.clean:
+            self.clean = False
+        self.hits += 1
+        if not as_bytes:
+            return template.fill(tuple(values))
+        if template.bytes_derived:
+            return template.fill_bytes(tuple(values))
+        return fill(template.literals, template.bytes_indices, tuple(values))
 
     # ------------------------------------------------------------ making templates
     @staticmethod
@@ -509,6 +663,13 @@ class ShapeRenderer:
         try:
             literals, sources = _compile(self.render(marked), names, self.json, plain)
             template = _Template(literals, sources, names, clean)
-            return template if template.fill(values) == general else None
+            if template.fill(values) != general:
+                return None
+            if accel.fill_template is not None:  # the form the C filler fills, with hex fields as bytes
+                as_bytes = tuple(bytes.fromhex(value) if _base(name) in _HEX and value.__class__ is str else value
+                                 for name, value in zip(names, values))
+                if template.fill_bytes(as_bytes) != general:
+                    return None
+            return template
         except (TypeError, ValueError, KeyError, IndexError, AttributeError):
             return None  # the renderer did something to a value that a slot cannot say: the general path

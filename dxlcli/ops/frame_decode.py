@@ -15,7 +15,7 @@ from typing import Any, Callable, Optional, Sequence, Union
 from dxlcli.capture.decode import Chunks, Entry
 from dxlcli.capture.filters import EntryFilter
 from dxlcli.capture.naming import StreamNamer
-from dxlcli.capture.pairing import CAPTURE_MAX_LENGTH, iter_records, record_batches
+from dxlcli.capture.pairing import CAPTURE_MAX_LENGTH, iter_records
 from dxlcli.capture.run import DecodeRun
 from dxlcli.errors import InputError
 from dxlcli.ops.capture_io import argument_chunks, open_capture_file, relaxed_gc
@@ -74,8 +74,8 @@ def decode_source(
     duration, ends 10 bits after that byte's start (capture.pairing; the reply latency is counted from there).
 
     ``texts``: a writer with ``entry_text(entry)``, ``write_texts(texts)`` and ``mode`` (cli.render.EntryWriter).
-    When nothing is filtered, records go to it in batches, the common shapes written from templates
-    (capture.shapes), every other one as ``entry_text`` writes it: the same text, faster.
+    When nothing is filtered, the common exchanges are written from templates with no record made
+    (capture.templated, capture.shapes), every other one as ``entry_text`` writes it: the same text, faster.
 
     The run returned holds the summary, whether every shown packet was clean,
     and whether --item could be looked up at all.
@@ -90,7 +90,7 @@ def decode_source(
             if run.counting_only:
                 run.count_chunks(source.chunks, max_length, protocol, byte_s)
             elif texts is not None and run.shows_all:
-                run.write_batches(record_batches(source.chunks, max_length, protocol, byte_s), texts)
+                run.write_chunks(source.chunks, texts, max_length, protocol, byte_s)
             else:
                 for entry in run.entries(iter_records(source.chunks, max_length, protocol, byte_s)):
                     write(entry)

@@ -735,6 +735,202 @@ crc16_py(PyObject *module, PyObject *args)
     return PyLong_FromUnsignedLong(crc);
 }
 
+/* ------------------------------------------------------------------ template filling (capture.shapes) */
+
+#define FILL_SLOTS 96  /* slots filled in one go */
+
+typedef struct {
+    PyObject *text;  /* a str (a new reference), or NULL for digits or hex */
+    const unsigned char *hex;  /* bytes shown as hex (borrowed from the values), or NULL */
+    char digits[24];
+    Py_ssize_t length;
+} slot_text;
+
+static const char upper_hex[] = "0123456789ABCDEF";
+
+/* bytes as "FF FD 00" (bytes.hex(" ").upper()) into out */
+static void
+write_hex(Py_UCS1 *out, const unsigned char *data, Py_ssize_t size)
+{
+    for (Py_ssize_t i = 0; i < size; i++) {
+        if (i)
+            *out++ = ' ';
+        *out++ = (Py_UCS1)upper_hex[data[i] >> 4];
+        *out++ = (Py_UCS1)upper_hex[data[i] & 15];
+    }
+}
+
+/* a slot's text as a new str (the join below) */
+static PyObject *
+slot_str(slot_text *slot)
+{
+    if (slot->text != NULL) {
+        Py_INCREF(slot->text);
+        return slot->text;
+    }
+    if (slot->hex == NULL)
+        return PyUnicode_FromStringAndSize(slot->digits, slot->length);
+    PyObject *text = PyUnicode_New(slot->length, 127);
+    if (text != NULL)
+        write_hex(PyUnicode_1BYTE_DATA(text), slot->hex, (slot->length + 1) / 3);
+    return text;
+}
+
+/* fill_template(literals, indices, values): literals[0] + text(values[indices[0]]) + literals[1] + ..., where
+   text is str() but for bytes, shown as upper-case hex with spaces; an index (i, start, stop) shows
+   values[i][start:stop] of a bytes value: a template's filling without scanning a format */
+static PyObject *
+fill_template(PyObject *module, PyObject *const *args, Py_ssize_t nargs)
+{
+    (void)module;
+    if (nargs != 3 || !PyTuple_CheckExact(args[0]) || !PyTuple_CheckExact(args[1]) || !PyTuple_CheckExact(args[2])) {
+        PyErr_SetString(PyExc_TypeError, "fill_template(literals, indices, values): three tuples");
+        return NULL;
+    }
+    PyObject *literals = args[0], *indices = args[1], *values = args[2];
+    Py_ssize_t slots = PyTuple_GET_SIZE(indices), count = PyTuple_GET_SIZE(values);
+    if (PyTuple_GET_SIZE(literals) != slots + 1 || slots > FILL_SLOTS) {
+        PyErr_SetString(PyExc_ValueError, "fill_template: one literal more than slots, at most 96 slots");
+        return NULL;
+    }
+    slot_text texts[FILL_SLOTS];
+    Py_ssize_t total = 0, made = 0;
+    int ascii = 1;
+    PyObject *result = NULL;
+    for (Py_ssize_t i = 0; i <= slots; i++) {
+        PyObject *literal = PyTuple_GET_ITEM(literals, i);
+        if (!PyUnicode_CheckExact(literal)) {
+            PyErr_SetString(PyExc_TypeError, "fill_template: literals are str");
+            goto done;
+        }
+        total += PyUnicode_GET_LENGTH(literal);
+        ascii = ascii && PyUnicode_IS_ASCII(literal);
+    }
+    for (; made < slots; made++) {
+        slot_text *slot = &texts[made];
+        PyObject *where = PyTuple_GET_ITEM(indices, made);
+        Py_ssize_t at, start = 0, stop = PY_SSIZE_T_MAX;
+        int cut = PyTuple_CheckExact(where);
+        slot->text = NULL;
+        slot->hex = NULL;
+        if (cut) {  /* (index, start, stop): part of a bytes value, start and stop ints or None */
+            PyObject *from, *to;
+            if (PyTuple_GET_SIZE(where) != 3) {
+                PyErr_SetString(PyExc_ValueError, "fill_template: a cut is (index, start, stop)");
+                goto done;
+            }
+            at = PyLong_AsSsize_t(PyTuple_GET_ITEM(where, 0));
+            from = PyTuple_GET_ITEM(where, 1);
+            to = PyTuple_GET_ITEM(where, 2);
+            if ((from != Py_None && (start = PyLong_AsSsize_t(from)) == -1 && PyErr_Occurred())
+                || (to != Py_None && (stop = PyLong_AsSsize_t(to)) == -1 && PyErr_Occurred()))
+                goto done;
+        } else {
+            at = PyLong_AsSsize_t(where);
+        }
+        if (at < 0 || at >= count) {
+            if (!PyErr_Occurred())
+                PyErr_SetString(PyExc_IndexError, "fill_template: index out of range");
+            goto done;
+        }
+        PyObject *value = PyTuple_GET_ITEM(values, at);
+        if (cut) {
+            if (!PyBytes_CheckExact(value)) {
+                PyErr_SetString(PyExc_TypeError, "fill_template: only bytes are cut");
+                goto done;
+            }
+            Py_ssize_t size = PySlice_AdjustIndices(PyBytes_GET_SIZE(value), &start, &stop, 1);
+            slot->hex = (const unsigned char *)PyBytes_AS_STRING(value) + start;
+            slot->length = size ? 3 * size - 1 : 0;
+            total += slot->length;
+            continue;
+        }
+        if (PyLong_CheckExact(value)) {
+            int overflow = 0;
+            long long number = PyLong_AsLongLongAndOverflow(value, &overflow);
+            if (!overflow && !(number == -1 && PyErr_Occurred())) {
+                char backwards[24];
+                Py_ssize_t n = 0;
+                unsigned long long magnitude = number < 0 ? 0ULL - (unsigned long long)number : (unsigned long long)number;
+                do {
+                    backwards[n++] = (char)('0' + magnitude % 10);
+                    magnitude /= 10;
+                } while (magnitude);
+                Py_ssize_t length = 0;
+                if (number < 0)
+                    slot->digits[length++] = '-';
+                while (n)
+                    slot->digits[length++] = backwards[--n];
+                slot->length = length;
+                total += length;
+                continue;
+            }
+            PyErr_Clear();
+        }
+        if (PyBytes_CheckExact(value)) {
+            Py_ssize_t size = PyBytes_GET_SIZE(value);
+            slot->hex = (const unsigned char *)PyBytes_AS_STRING(value);
+            slot->length = size ? 3 * size - 1 : 0;
+            total += slot->length;
+            continue;
+        }
+        if (PyUnicode_CheckExact(value)) {
+            Py_INCREF(value);
+            slot->text = value;
+        } else if ((slot->text = PyObject_Str(value)) == NULL) {
+            goto done;
+        }
+        slot->length = PyUnicode_GET_LENGTH(slot->text);
+        total += slot->length;
+        ascii = ascii && PyUnicode_IS_ASCII(slot->text);
+    }
+    if (ascii) {  /* one allocation, each piece copied in */
+        if ((result = PyUnicode_New(total, 127)) == NULL)
+            goto done;
+        Py_UCS1 *out = PyUnicode_1BYTE_DATA(result);
+        for (Py_ssize_t i = 0; i <= slots; i++) {
+            PyObject *literal = PyTuple_GET_ITEM(literals, i);
+            Py_ssize_t length = PyUnicode_GET_LENGTH(literal);
+            memcpy(out, PyUnicode_1BYTE_DATA(literal), length);
+            out += length;
+            if (i < slots) {
+                slot_text *slot = &texts[i];
+                if (slot->hex != NULL)
+                    write_hex(out, slot->hex, (slot->length + 1) / 3);
+                else
+                    memcpy(out, slot->text != NULL ? (const char *)PyUnicode_1BYTE_DATA(slot->text) : slot->digits, slot->length);
+                out += slot->length;
+            }
+        }
+    } else {  /* text beyond ASCII (a unit such as "°"): str.join does the widening */
+        PyObject *parts = PyList_New(2 * slots + 1);
+        if (parts == NULL)
+            goto done;
+        for (Py_ssize_t i = 0; i <= slots; i++) {
+            PyObject *literal = PyTuple_GET_ITEM(literals, i);
+            Py_INCREF(literal);
+            PyList_SET_ITEM(parts, 2 * i, literal);
+            if (i < slots) {
+                PyObject *text = slot_str(&texts[i]);
+                if (text == NULL) {
+                    Py_DECREF(parts);
+                    goto done;
+                }
+                PyList_SET_ITEM(parts, 2 * i + 1, text);
+            }
+        }
+        PyObject *empty = PyUnicode_New(0, 0);
+        if (empty != NULL)
+            result = PyUnicode_Join(empty, parts);
+        Py_XDECREF(empty);
+        Py_DECREF(parts);
+    }
+done:
+    for (Py_ssize_t i = 0; i < made; i++)
+        Py_XDECREF(texts[i].text);
+    return result;
+}
+
 static PyMethodDef methods[] = {
     {"take_frames", take_frames, METH_VARARGS,
      "take_frames(buffer, pos, base, max_length, events) -> int\n\n"
@@ -746,6 +942,11 @@ static PyMethodDef methods[] = {
      "configure_counting(reply_kinds, is_read, sync_read_code, ping_code): the tables count_frames implies replies from."},
     {"configure", configure, METH_VARARGS,
      "configure(Frame, InstructionPacket, StatusPacket, unstuff): the classes and function to build with."},
+    {"fill_template", (PyCFunction)(void (*)(void))fill_template, METH_FASTCALL,
+     "fill_template(literals, indices, values) -> str\n\n"
+     "literals[0] + text(values[indices[0]]) + literals[1] + ...: a template's filling (dxlcli.capture.shapes);\n"
+     "text is str(), but bytes are shown as bytes.hex(' ').upper() shows them; an index (i, start, stop)\n"
+     "shows values[i][start:stop] of bytes."},
     {"crc16", crc16_py, METH_VARARGS, "crc16(data) -> int: the Protocol 2.0 CRC (for tests)."},
     {NULL, NULL, 0, NULL},
 };

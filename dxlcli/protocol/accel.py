@@ -30,6 +30,7 @@ PARSER_SOURCES = (Path(__file__).with_name("_speedups.c"),)
 take_frames: Optional[Callable[..., int]] = None
 count_frames: Optional[Callable[..., int]] = None  # --summary's counting in C (capture.counting); None with take_frames
 configure_counting: Optional[Callable[..., None]] = None
+fill_template: Optional[Callable[..., str]] = None  # a template's filling in C (capture.shapes); None with take_frames
 why_not: str = ""
 _loaded = False  # load() ran: the parser was imported (it calls load)
 
@@ -75,14 +76,15 @@ def built(module_name: str, sources: Sequence[Path]) -> Tuple[Optional[ModuleTyp
 
 def load(frame: type, instruction: type, status: type, unstuff: Callable[[bytes], bytes]) -> None:
     """Called once by ``parser``, with the classes the events are built from."""
-    global take_frames, count_frames, configure_counting, why_not, _loaded
-    take_frames, count_frames, configure_counting, _loaded = None, None, None, True
+    global take_frames, count_frames, configure_counting, fill_template, why_not, _loaded
+    take_frames, count_frames, configure_counting, fill_template, _loaded = None, None, None, None, True
     speedups, why_not = built(PARSER_MODULE, PARSER_SOURCES)
     if speedups is None:
         return
     speedups.configure(frame, instruction, status, unstuff)
     take_frames = speedups.take_frames
     count_frames, configure_counting = speedups.count_frames, speedups.configure_counting
+    fill_template = speedups.fill_template
 
 
 def status() -> str:

@@ -62,8 +62,7 @@ def templated(chunks, mode, units=False):
     writer.out = io.StringIO()
     shapes = ShapeRenderer(writer.entry_text, mode != "text", stream_namer(), units)
     for records in record_batches(chunks):
-        texts, _ = shapes.texts(records)
-        writer.write_texts(texts)
+        writer.write_texts(shapes.texts(records))
     writer.close()
     return writer.out.getvalue(), shapes.hits
 
@@ -131,7 +130,20 @@ def test_a_renderer_a_template_cannot_follow_leaves_the_shape_to_the_general_pat
     data = _bench("loop", 20_000)
     chunks = cut(data, [])
     shapes = ShapeRenderer(shouting, False, stream_namer())
-    texts = [t for records in record_batches(chunks) for t in shapes.texts(records)[0]]
+    texts = [t for records in record_batches(chunks) for t in shapes.texts(records)]
     namer = stream_namer()
     assert texts == [shouting(record_entry(r, namer)) for r in iter_records(chunks)]
     assert shapes.hits == 0
+
+
+@settings(max_examples=examples(300), deadline=None)
+@given(st.binary(max_size=12), st.one_of(st.none(), st.integers(-40, 40)), st.one_of(st.none(), st.integers(-40, 40)))
+def test_a_cut_of_hex_text_at_byte_bounds_is_the_same_cut_of_the_bytes(data, start, stop):
+    from dxlcli.capture.shapes import _byte_bounds
+
+    text, cut = data.hex(" ").upper(), slice(start, stop)
+    bounds = _byte_bounds(cut)
+    if bounds is not None:
+        assert data[slice(*bounds)].hex(" ").upper() == text[cut]
+    assert _byte_bounds(slice(-5, None)) == (-2, None)  # the CRC of a text block
+    assert _byte_bounds(slice(1, None)) is None and _byte_bounds(slice(None, -4)) is None  # inside a byte, at a space

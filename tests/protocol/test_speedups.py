@@ -186,8 +186,8 @@ def test_the_installed_package_uses_its_speed_ups(tmp_path):
 def _reload_with(monkeypatch, module) -> None:
     monkeypatch.setitem(sys.modules, accel.PARSER_MODULE, module)
     monkeypatch.delenv(accel.PURE_ENV, raising=False)
-    monkeypatch.setattr(accel, "take_frames", accel.take_frames)
-    monkeypatch.setattr(accel, "why_not", accel.why_not)
+    for name in ("take_frames", "count_frames", "configure_counting", "fill_template", "why_not"):
+        monkeypatch.setattr(accel, name, getattr(accel, name))  # restored after the test
     from dxlcli.protocol import parser
 
     accel.load(parser.Frame, InstructionPacket, StatusPacket, lambda data: data)
@@ -203,6 +203,7 @@ class _Build:
         self.take_frames = lambda *args: 0
         self.count_frames = lambda *args: 0
         self.configure_counting = lambda *args: None
+        self.fill_template = lambda *args: ""
 
     def configure(self, *_):
         self.configured = True
@@ -212,6 +213,7 @@ def test_a_build_of_these_sources_is_trusted(monkeypatch):
     build = _Build(accel.source_hash(accel.PARSER_SOURCES))
     _reload_with(monkeypatch, build)
     assert build.configured and accel.take_frames is build.take_frames and accel.count_frames is build.count_frames
+    assert accel.fill_template is build.fill_template
 
 
 def test_a_build_from_other_sources_is_not_trusted(monkeypatch, tmp_path):
@@ -298,3 +300,62 @@ def test_dxl_frame_decode_prints_the_same_with_and_without_the_speed_up(tmp_path
         assert status.startswith("C speed-up" if pure == "0" else "pure Python")  # the two runs differ as meant
     assert outputs[0] == outputs[1]
     assert outputs[0].count("\n") > (1 if "--summary" in mode else 1000)
+
+
+# ---------------------------------------------------------------- fill_template (capture.shapes' templates)
+def _text_of(value, where):
+    """What fill_template writes for a value: str(), but bytes as hex ("FF FD"), a cut of bytes as its part's hex."""
+    if isinstance(where, tuple):
+        return value[where[1] : where[2]].hex(" ").upper()
+    return value.hex(" ").upper() if type(value) is bytes else str(value)
+
+
+_VALUES = st.one_of(
+    st.integers(), st.integers(-(2**70), 2**70), st.booleans(), st.none(), st.floats(allow_nan=False),
+    st.text(max_size=8), st.binary(max_size=12),
+)
+
+
+@needs_speedups
+@settings(max_examples=examples(300), deadline=None)
+@given(st.lists(_VALUES, min_size=1, max_size=12), st.data())
+def test_fill_template_writes_each_value_as_str_and_bytes_as_hex(values, data):
+    count = data.draw(st.integers(0, 20))
+    where = []
+    for _ in range(count):
+        at = data.draw(st.integers(0, len(values) - 1))
+        if type(values[at]) is bytes and data.draw(st.booleans()):  # a cut of a bytes value, as (index, start, stop)
+            bound = st.one_of(st.none(), st.integers(-14, 14))
+            where.append((at, data.draw(bound), data.draw(bound)))
+        else:
+            where.append(at)
+    literals = data.draw(st.lists(st.text(max_size=6), min_size=count + 1, max_size=count + 1))
+    expected = literals[0] + "".join(_text_of(values[w if isinstance(w, int) else w[0]], w) + literal
+                                     for w, literal in zip(where, literals[1:]))
+    assert speedups.fill_template(tuple(literals), tuple(where), tuple(values)) == expected
+
+
+@needs_speedups
+def test_fill_template_fills_a_template_as_the_percent_format_does():
+    literals = ('{"offset":', ',"raw":"', '","value":', ',"summary":"Position = ', ' (°)"}')
+    values = (1234, b"\xff\xff\xfd\x00", -5, "-5 (0.44 deg)")
+    expected = '%s'.join(literal.replace("%", "%%") for literal in literals) % (1234, "FF FF FD 00", -5, "-5 (0.44 deg)")
+    assert speedups.fill_template(literals, (0, 1, 2, 3), values) == expected
+
+
+@needs_speedups
+@pytest.mark.parametrize("args, error", [
+    ((("a",), (0,), (1,)), ValueError),  # one literal more than slots
+    ((("a", "b"), (3,), (1,)), IndexError),
+    ((("a", "b"), (-1,), (1,)), IndexError),
+    ((("a", "b"), ((0, 1, 2),), ("text",)), TypeError),  # only bytes are cut
+    ((("a", "b"), ((0, 1),), (b"x",)), ValueError),
+    ((("a", "b"), ("0",), (1,)), TypeError),
+    ((("a", 1), (0,), (1,)), TypeError),  # literals are str
+    ((["a", "b"], (0,), (1,)), TypeError),  # tuples only
+    ((("a", "b"), (0,)), TypeError),
+    ((("x",) * 98, (0,) * 97, (1,)), ValueError),  # more slots than one fill takes
+])
+def test_fill_template_rejects_bad_arguments_with_an_error(args, error):
+    with pytest.raises(error):
+        speedups.fill_template(*args)
