@@ -265,6 +265,27 @@ STAGES: List[tuple] = [
 ]
 
 
+class SpeedUps:
+    """The C speed-ups' entry points, switched off together for a pure-Python run (those the package has:
+    an older checkout timed by compare_decode.py may lack the newer ones)."""
+
+    def __init__(self) -> None:
+        from dxlcli.ops import entry_json
+        from dxlcli.protocol import accel
+
+        named = ((accel, "take_frames"), (accel, "fill_template"), (entry_json, "compact_json"))
+        self.switches = [(module, name) for module, name in named if hasattr(module, name)]
+        self.built = [getattr(module, name) for module, name in self.switches]
+
+    @property
+    def available(self) -> bool:
+        return self.built[0] is not None
+
+    def use(self, on: bool) -> None:
+        for (module, name), function in zip(self.switches, self.built):
+            setattr(module, name, function if on else None)
+
+
 def timed(function: Callable[[bytes], int], data: bytes, repeat: int) -> float:
     """Best CPU time of ``repeat`` runs: CPU, not wall, time, so other work on the machine counts less."""
     from dxlcli.ops.capture_io import relaxed_gc
@@ -366,14 +387,13 @@ def main() -> None:
     args = parser.parse_args()
 
     wanted = {s.strip() for s in args.stages.split(",") if s.strip()}
-    from dxlcli.ops import entry_json as writer
     from dxlcli.protocol import accel
 
     print(f"Python {sys.version.split()[0]}, one core, {loop_ns():.1f} ns per empty loop iteration, load {os.getloadavg()[0]:.1f}; "
           f"CPU time; ratios = MB/s over the {BUS_MB_S:.2f} MB/s of a 10.5 Mbps bus, and over the {TARGET_MB_S:.0f} MB/s target")
     print(f"speed-ups: {accel.status()}")
-    built = (accel.take_frames, writer.compact_json)
-    paths = [("C", built), ("Python", (None, None))] if built[0] is not None and not args.pure_only else [("Python", (None, None))]
+    speedups = SpeedUps()
+    paths = [("C", True), ("Python", False)] if speedups.available and not args.pure_only else [("Python", False)]
     streams = [s.strip() for s in args.streams.split(",") if s.strip()]
     unknown = [s for s in streams if s not in STREAMS]
     if unknown:
@@ -388,12 +408,13 @@ def main() -> None:
         for name, function in STAGES:
             if wanted and name.split()[0].lower() not in wanted:
                 continue
-            for path, (accel.take_frames, writer.compact_json) in paths:
+            for path, on in paths:
+                speedups.use(on)
                 seconds = timed(function, data, args.repeat)
                 rate = len(data) / seconds / 1e6
                 label = f"{stream}: {name} ({path})"
                 print(f"  {label:<28} {seconds:6.2f} s  {rate:6.2f} MB/s  x{rate / BUS_MB_S:5.1f} bus  x{rate / TARGET_MB_S:5.2f} target")
-            accel.take_frames, writer.compact_json = built
+            speedups.use(True)
         if args.cli:
             cli(data, stream)
     if not args.skip_memory:

@@ -46,15 +46,13 @@ sys.path.insert(0, root)
 import dxlcli.protocol.parser  # ROOT's package (and its speed-up) first: bench_decode's imports then find it loaded
 sys.path.insert(0, bench)
 import bench_decode as bd  # this checkout's stages and streams, whichever package they time
-from dxlcli.protocol import accel
-from dxlcli.ops import entry_json as writer
 from dxlcli.ops.capture_io import relaxed_gc
 data = open(path, "rb").read()
 table = dict((name.split()[0].lower(), function) for name, function in bd.STAGES)
-built = (accel.take_frames, writer.compact_json)
+speedups = bd.SpeedUps()  # every C entry point ROOT's package has, switched together
 for item in stages.split(","):
     stage, kind = item.split(":")
-    accel.take_frames, writer.compact_json = built if kind == "c" else (None, None)
+    speedups.use(kind == "c")
     table[stage](data[:30000])  # warm: imports, registry, caches
     if len(sys.argv) > 5:
         with relaxed_gc():
@@ -62,7 +60,7 @@ for item in stages.split(","):
         continue
     best = bd.timed(table[stage], data, 3)
     print(f"{item} {len(data) / best / 1e6:.3f} {bd.loop_ns():.1f}")
-    accel.take_frames, writer.compact_json = built
+    speedups.use(True)
 """
 
 
