@@ -17,6 +17,7 @@ and what a capture says, from its records:
     summary.py    CaptureSummary: the --summary counters
     counting.py   CountingStream: --summary's common exchanges counted with no record made
     shapes.py     ShapeRenderer: repeated packet shapes written from templates (text and JSON)
+    templated.py  TemplatedStream: every packet written, the common exchanges from templates with no record made
     run.py        DecodeRun: records in, selected entries out, counted
 
 Imports protocol and errors, and (naming.py only) the registry; never bus,

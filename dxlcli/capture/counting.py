@@ -56,6 +56,7 @@ def _configure() -> Optional[bool]:
     return True
 
 _new = object.__new__
+_NO_COUNTS = array("q", bytes(8 << 8))  # one ID's block of counts, zeroed
 # the open exchange while it is counted here: (request frame, its index, whether it retries the last one,
 # the IDs it expects in order, how many have answered, whether it is a read); None when there is none
 _Open = Optional[Tuple[Frame, int, bool, Tuple[int, ...], int, bool]]
@@ -281,10 +282,15 @@ class CountingStream(RecordStream):
     def _merge(self) -> None:
         """Hand the counts kept here by small integer keys to the summary's own counters."""
         for counts, into, extra in ((self._sent_counts, self.totals._sent, ()), (self._status_counts, self.totals._status, (False,))):
-            for key, count in enumerate(counts):
-                if count:
-                    into[(key >> 8, key & 0xFF) + extra] += count
-                    counts[key] = 0
+            for servo_id in range(256):  # a block of 256 keys per ID: most IDs have none (a loop over all 65536 took 30 ms)
+                start = servo_id << 8
+                block = counts[start : start + 256]
+                if block.count(0) == 256:
+                    continue
+                for low, count in enumerate(block):
+                    if count:
+                        into[(servo_id, low) + extra] += count
+                counts[start : start + 256] = _NO_COUNTS
 
 
 def count_chunks(chunks: Any, totals: CaptureSummary, max_length: int = CAPTURE_MAX_LENGTH, protocol: Protocol = 2,

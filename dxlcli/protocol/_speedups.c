@@ -25,6 +25,14 @@
  * on where the other stopped. tests/capture/test_counting.py holds the
  * counts equal to the general path's.
  *
+ * A third, for the output of repeated shapes (dxlcli.capture.shapes):
+ * fill_template() writes a template's literal parts and the text of each
+ * value into one string (str() of the value, but bytes as upper-case hex
+ * with spaces, whole or cut at byte bounds), so no format is scanned and
+ * no hex text is made per field. tests/protocol/test_speedups.py holds it
+ * to its Python definition; tests/capture/test_shapes.py and
+ * test_templated.py hold the output equal to the general path's.
+ *
  * SOURCE_HASH is baked in by setup.py (the hash of this file, see
  * dxlcli.protocol.accel.source_hash): a build from other sources is not used.
  */
