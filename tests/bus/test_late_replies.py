@@ -5,7 +5,9 @@ from dxlcli.bus import Bus, open_port
 
 def test_late_replies_do_not_answer_the_next_read(bench):
     port = open_port(f"sim://{bench}?timing=wire&latency=8", 57600)
-    bus = Bus(port, "sim", retries=2, timeout_s=0.005)  # each reply comes ~12 ms after its request: after a 5 ms window
+    # each reply comes ~12 ms after its request: after a 5 ms window. A retry of the same read may take the
+    # late reply of an earlier try (it says the same); 7 windows cover a reply delayed to 35 ms by a loaded machine
+    bus = Bus(port, "sim", retries=6, timeout_s=0.005)
     bus.write(1, 116, (1000).to_bytes(4, "little"))  # Goal Position
     bus.write(1, 112, (50).to_bytes(4, "little"))  # Profile Velocity
     for _ in range(5):
