@@ -31,6 +31,7 @@ from dxlcli.ops.naming import stream_namer
 from dxlcli.protocol import builders as b
 from dxlcli.protocol import encode, encode_status
 from dxlcli.protocol import protocol1 as p1
+from tests.capture.test_shapes import cut  # (bytes, marks) chunks, times or none
 from tests.examples import examples
 from tests.fuzz import generators
 from tests.fuzz.test_decode_fuzz import NAMED, exchanges
@@ -40,16 +41,6 @@ pytestmark = pytest.mark.usefixtures("both_parsers")  # C speed-up and pure Pyth
 ROOT = Path(__file__).resolve().parents[2]
 MODES = ["text", "json", "jsonl"]
 FUZZ = settings(max_examples=examples(200), deadline=None, suppress_health_check=[HealthCheck.too_slow])
-
-
-def cut(data, points, timed=False):
-    """``(bytes, marks)`` chunks; ``timed``: a mark every 3 bytes, 10 us a byte, so replies get latencies."""
-    points = sorted({0, len(data), *[c for c in points if c <= len(data)]})
-    out = []
-    for a, z in zip(points, points[1:]):
-        marks = [(i - a, i * 1e-5) for i in range(a, z) if i % 3 == 0] if timed else None
-        out.append((data[a:z], marks or None))
-    return out
 
 
 def general(chunks, mode, units=False, max_length=1024, protocol=2, hold_limit=pairing.HOLD_LIMIT):
