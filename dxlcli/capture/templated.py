@@ -27,7 +27,7 @@ and capture.
 
 from __future__ import annotations
 
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, Dict, List, Optional, Tuple, Union
 
 from dxlcli.capture.decode import _read_layout
 from dxlcli.capture.pairing import _ANY, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, SHAPE_LIMIT, _Exchange, Record, RecordStream
@@ -60,7 +60,7 @@ class TemplatedStream(RecordStream):
         self.count = 0
         # the open exchange while it is written here: (request frame, its index, its template, its plan, its replies so far)
         self._fast: Optional[Tuple[Frame, int, Any, _Plan, List[Frame]]] = None
-        self._plans: Dict[bytes, Optional[_Plan]] = {}
+        self._plans: Dict[bytes, Union[_Plan, bool]] = {}  # request bytes -> its plan, or False: the general path's
 
     def expire(self) -> List[str]:  # type: ignore[override]
         self._hand_over()
@@ -159,7 +159,7 @@ class TemplatedStream(RecordStream):
             out += self._texts(general)
         return out
 
-    def _plan(self, frame: Frame) -> Optional[_Plan]:
+    def _plan(self, frame: Frame) -> Union[_Plan, bool]:
         """What writing ``frame`` here takes (cached by its bytes), or False when it is the general path's."""
         packet = frame.packet
         shape = self._shapes.get(frame.raw)
