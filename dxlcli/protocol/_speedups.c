@@ -745,7 +745,7 @@ crc16_py(PyObject *module, PyObject *args)
 
 /* ------------------------------------------------------------------ template filling (capture.shapes) */
 
-#define FILL_SLOTS 96  /* slots filled in one go */
+#define FILL_SLOTS 96  /* slots kept on the stack; a template with more (a Sync Write to many IDs) takes the heap */
 
 typedef struct {
     PyObject *text;  /* a str (a new reference), or NULL for digits or hex */
@@ -797,11 +797,14 @@ fill_template(PyObject *module, PyObject *const *args, Py_ssize_t nargs)
     }
     PyObject *literals = args[0], *indices = args[1], *values = args[2];
     Py_ssize_t slots = PyTuple_GET_SIZE(indices), count = PyTuple_GET_SIZE(values);
-    if (PyTuple_GET_SIZE(literals) != slots + 1 || slots > FILL_SLOTS) {
-        PyErr_SetString(PyExc_ValueError, "fill_template: one literal more than slots, at most 96 slots");
+    if (PyTuple_GET_SIZE(literals) != slots + 1) {
+        PyErr_SetString(PyExc_ValueError, "fill_template: one literal more than slots");
         return NULL;
     }
-    slot_text texts[FILL_SLOTS];
+    slot_text on_stack[FILL_SLOTS];
+    slot_text *texts = on_stack;
+    if (slots > FILL_SLOTS && (texts = PyMem_New(slot_text, slots)) == NULL)
+        return PyErr_NoMemory();
     Py_ssize_t total = 0, made = 0;
     int ascii = 1;
     PyObject *result = NULL;
@@ -936,6 +939,8 @@ fill_template(PyObject *module, PyObject *const *args, Py_ssize_t nargs)
 done:
     for (Py_ssize_t i = 0; i < made; i++)
         Py_XDECREF(texts[i].text);
+    if (texts != on_stack)
+        PyMem_Free(texts);
     return result;
 }
 

@@ -354,8 +354,16 @@ def test_fill_template_fills_a_template_as_the_percent_format_does():
     ((("a", 1), (0,), (1,)), TypeError),  # literals are str
     ((["a", "b"], (0,), (1,)), TypeError),  # tuples only
     ((("a", "b"), (0,)), TypeError),
-    ((("x",) * 98, (0,) * 97, (1,)), ValueError),  # more slots than one fill takes
 ])
 def test_fill_template_rejects_bad_arguments_with_an_error(args, error):
     with pytest.raises(error):
         speedups.fill_template(*args)
+
+
+@needs_speedups
+def test_fill_template_fills_templates_of_any_size():  # a Sync Write to many IDs has hundreds of slots
+    values = tuple(range(600)) + (b"\x01\xab",)
+    indices = tuple(range(600)) + ((600, -1, None),)
+    literals = tuple(f"<{i}>" for i in range(602))
+    expected = "".join(f"<{i}>{i}" for i in range(600)) + "<600>AB<601>"
+    assert speedups.fill_template(literals, indices, values) == expected
