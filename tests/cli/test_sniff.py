@@ -148,8 +148,10 @@ def test_sniffer_hears_both_directions_and_pairs_them(line, sim_bus):
     assert entries[10]["fields"]["value"] == 1024
     assert entries[11]["missing_replies"] == [9]
     assert all(e["time"] is not None for e in entries)
-    for reply in (e for e in entries if e["kind"] == "status"):  # after its request's start, never before (no speed asked)
-        assert 0 < reply["latency_s"] <= reply["time"] - entries[reply["reply_to"]]["time"] + 1e-6, reply
+    # after its request's start, never before (no speed asked); 0 when a loaded machine read the reply in the same
+    # read() as its request (a live read times its bytes as one row)
+    for reply in (e for e in entries if e["kind"] == "status"):
+        assert 0 <= reply["latency_s"] <= reply["time"] - entries[reply["reply_to"]]["time"] + 1e-6, reply
 
 
 def test_listen_port_cannot_write():
