@@ -120,9 +120,8 @@ class DecodeRun:
             for start in range(0, len(records), TEXTS_AT_ONCE):  # a 64 KiB chunk holds some 3000 packets
                 part = records[start : start + TEXTS_AT_ONCE] if len(records) > TEXTS_AT_ONCE else records
                 writer.write_texts(shapes.texts(part))
-                if self.clean and not shapes.clean:
-                    self.clean = False
             self.seen += len(records)
+        self.clean = self.clean and shapes.clean  # (every record so far: shapes.clean is kept across calls)
 
     def summary(self) -> Optional[Dict[str, Any]]:
         return self.totals.document() if self.totals is not None else None

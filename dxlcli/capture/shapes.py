@@ -281,7 +281,7 @@ def _compile(rendered: str, names: Sequence[str], json: bool, plain: Sequence[st
     return literals, sources
 
 
-def _replies_json(replies: List[int]) -> str:
+def _replies_json(replies: Sequence[int]) -> str:
     """A request's reply indices as JSON writes the list."""
     if len(replies) == 1:
         return f"[{replies[0]}]"
@@ -397,10 +397,7 @@ class ShapeRenderer:
                     elif template is _SEEN:
                         new_request = key
                     elif template is not None:
-                        append(template.fill((event.offset, record.time, record.index, _replies_json(record.replies))))
-                        if not template.clean:
-                            self.clean = False
-                        self.hits += 1
+                        append(self.request_text(template, event, record.time, record.index, _replies_json(record.replies)))
                         continue
             entry = record_entry(record, namer, self.units)
             text = self.render(entry)

@@ -32,12 +32,11 @@ from typing import Any, Dict, List, Optional, Tuple, Union
 from dxlcli.capture.decode import _read_layout
 from dxlcli.capture.pairing import _ANY, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, SHAPE_LIMIT, _Exchange, Record, RecordStream
 from dxlcli.capture.protocols import Protocol, may_mix
-from dxlcli.capture.shapes import ShapeRenderer, _replies_json, _ReplyShape
+from dxlcli.capture.shapes import _READ_CODES, _SYNC_WRITE, ShapeRenderer, _replies_json, _ReplyShape
 from dxlcli.protocol import INSTRUCTIONS, Frame, Instruction, InstructionPacket, StatusPacket
 
 _new = object.__new__
-_SYNC_WRITE, _PING = int(Instruction.SYNC_WRITE), int(Instruction.PING)
-_READ_CODES = frozenset(int(code) for code in (Instruction.READ, Instruction.SYNC_READ, Instruction.BULK_READ))
+_PING = int(Instruction.PING)
 # an instruction whose replies are acknowledgements, read from their own bytes (capture.shapes' ack_text)
 _ACKED = frozenset(code for code, info in INSTRUCTIONS.items() if not info.is_read and code != _PING)
 # a request written here: (the IDs it expects in order, the span read of each (None for an acknowledgement), is it a
@@ -185,8 +184,7 @@ class TemplatedStream(RecordStream):
         shapes = self.shapes
         hits, clean = shapes.hits, shapes.clean
         indices = range(request_index + 1, request_index + 1 + len(replies))
-        texts = [shapes.request_text(template, request, None, request_index,
-                                     f"[{indices[0]}]" if len(indices) == 1 else _replies_json(list(indices)))]
+        texts = [shapes.request_text(template, request, None, request_index, _replies_json(indices))]
         spans = plan[1]
         if spans is not None:
             for span, event, index, forms in zip(spans, replies, indices, plan[3]):

@@ -2,7 +2,8 @@
 
 ``pip install`` compiles two top-level modules where a C compiler is
 present: ``_dxlcli_speedups`` (the stream parser's, from ``_speedups.c``
-here, with --summary's counting and the output templates' filling) and ``_dxlcli_entry_json`` (the entry JSON writer's, from
+here, with --summary's counting and the output templates' filling) and
+``_dxlcli_entry_json`` (the entry JSON writer's, from
 ``ops/_entry_json.c``, loaded by ``dxlcli.ops.entry_json``). Without one,
 or with ``DXLCLI_PURE_PYTHON=1`` set, the pure-Python paths run and give the
 same results. They are top-level, not inside the package, so that a source
