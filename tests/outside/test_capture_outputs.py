@@ -1,7 +1,7 @@
 """`dxl frame decode`'s output, run as a user runs it, against the general path computed here.
 
-The installed command takes the fast paths (capture.counting for --summary,
-capture.shapes for every other mode); the expected output comes from the
+The command takes the fast paths (capture.counting for --summary,
+capture.templated and capture.shapes for every other mode); the expected output comes from the
 general path (a record per packet, an entry per record, the writer's own
 entry_text; CaptureSummary.add_all), on a capture with damage, retries and
 silence and a stretch of the bench's mixed stream. Run once, not per parser
