@@ -109,8 +109,8 @@ def both_parsers(request):
 
     if request.param == "c" and accel.take_frames is None:
         pytest.skip(f"C speed-up not in use: {accel.why_not}")
-    saved = accel.take_frames, accel.fill_template
+    saved = accel.take_frames, accel.count_frames, accel.configure_counting, accel.fill_template
     if request.param == "python":
-        accel.take_frames = accel.fill_template = None
+        accel.take_frames = accel.count_frames = accel.configure_counting = accel.fill_template = None
     yield request.param
-    accel.take_frames, accel.fill_template = saved
+    accel.take_frames, accel.count_frames, accel.configure_counting, accel.fill_template = saved

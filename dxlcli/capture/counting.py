@@ -11,11 +11,13 @@ and no _Exchange for them:
   values;
 - a good 2.0 status that is the reply next in order of that exchange.
 
-With the parser's C speed-up, its ``count_frames`` (protocol/_speedups.c)
-counts the same packets inside the parser's run of clean packets, on this
-stream's own state (a list: ``_FAST`` ... ``_MISSING``), so that no event is
-built for them at all; the parser hands the events it does build to
-``hand`` before each run it counts, so every count is made in stream order.
+Better still, the parser counts the same packets inside its run of clean
+packets, on this stream's own state (a list: count_loop's ``_FAST`` ...
+``_MISSING``), so that no event is built for them at all: with the C
+speed-up its ``count_frames`` (protocol/_speedups.c), else count_loop's
+``PyCounter``, its pure-Python twin. The parser hands the events it does
+build to ``hand`` before each run it counts, so every count is made in
+stream order.
 
 Anything else goes to the general path, RecordStream's own methods, after
 the open exchange has been handed to it as the Record and _Exchange it
@@ -33,20 +35,19 @@ from __future__ import annotations
 from array import array
 from typing import Any, List, Optional, Tuple
 
+from dxlcli.capture.count_loop import _COUNT, _FAST, _INDEX, _LAST, _SIZE, PyCounter
 from dxlcli.capture.pairing import _ANY, _READS, _REPLY_OF, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, _Exchange, Record, RecordStream
 from dxlcli.capture.protocols import Protocol, may_mix
 from dxlcli.capture.summary import CaptureSummary
 from dxlcli.protocol import Frame, Instruction, InstructionPacket, Reply, StatusPacket, StreamParser, accel
 
-# the C speed-up's state list (count_frames in protocol/_speedups.c reads and writes it in this order)
-_FAST, _LAST, _INDEX, _SIZE, _COUNT, _SENT, _STATUS, _WRITES, _RETRIES, _MISSING = range(10)
 _KINDS = {Reply.NONE: 0, Reply.ONE: 1, Reply.PER_ID: 2, Reply.COMBINED: 3}
 _configured: List[bool] = []
 
 
 def _configure() -> Optional[bool]:
     """Give the C speed-up the tables it implies replies from (pairing's own); None without it."""
-    if accel.configure_counting is None:
+    if accel.count_frames is None or accel.configure_counting is None:
         return None
     if not _configured:
         kinds = bytes(_KINDS[_REPLY_OF[code]] if code in _REPLY_OF else 4 for code in range(256))
@@ -63,11 +64,13 @@ _Open = Optional[Tuple[Frame, int, bool, Tuple[int, ...], int, bool]]
 
 
 class _Hook:
-    """What the parser counts with: the C code's ``state`` and ``hand(events)`` (CountingStream.hand)."""
+    """What the parser counts with: ``count_frames`` (the C speed-up's or count_loop's), its ``state``, and
+    ``hand(events)`` (CountingStream.hand)."""
 
-    __slots__ = ("state", "hand")
+    __slots__ = ("count_frames", "state", "hand")
 
-    def __init__(self, state: list, hand: Any) -> None:
+    def __init__(self, count_frames: Any, state: list, hand: Any) -> None:
+        self.count_frames = count_frames
         self.state = state
         self.hand = hand
 
@@ -81,7 +84,7 @@ class CountingStream(RecordStream):
         self.totals = totals
         self.count = 0  # records counted (events taken)
         self._fast: _Open = None
-        self._state: Optional[list] = None  # the C speed-up's state (_c_state), when it counts
+        self._state: Optional[list] = None  # the parser's counter's state (_counting_state), once it counts
         self._hook: Optional[_Hook] = None  # what the parser is given: that state and ``hand``
         # counts of both the Python and the C counting, until merged: [ID << 8 | instruction] -> instructions,
         # [ID << 8 | error] -> statuses answering in order
@@ -90,18 +93,16 @@ class CountingStream(RecordStream):
 
     # ------------------------------------------------------------ input
     def feed(self, data: bytes, marks: Optional[List[Tuple[int, float]]] = None) -> List[Record]:
-        """Count what ``data`` completes; with the C speed-up, the parser counts the common packets itself.
+        """Count what ``data`` completes; the parser's counter counts the common packets itself.
 
         The parser hands over (``hand``) the events it made before each run of
         packets it counts, so that they are counted in stream order; while the
-        general path holds an exchange, the C code counts nothing (``_FAST`` is
+        general path holds an exchange, the counter counts nothing (``_FAST`` is
         False), so each packet goes to the general path until the exchange closes.
         """
-        state = None
-        if accel.count_frames is not None and not marks and self.timeline is None and self.parser.__class__ is StreamParser:
-            state = self._c_state()
-        if state is None:
+        if marks or self.timeline is not None or self.parser.__class__ is not StreamParser:
             return super().feed(data, marks)
+        self._counting_state()
         self.bytes_in += len(data)
         self._to_state()
         self.parser.counting = self._hook
@@ -132,15 +133,15 @@ class CountingStream(RecordStream):
         self.count += state[_COUNT]
         state[_SIZE] = state[_COUNT] = 0
 
-    def _c_state(self) -> Optional[list]:
-        """The state the C speed-up counts into (its layout: _FAST ... _MISSING); made on first use."""
+    def _counting_state(self) -> list:
+        """The state the parser's counter counts into (the C code's layout: _FAST ... _MISSING); made on first use,
+        with the C speed-up's counter where it is in use, else count_loop's."""
         if self._state is None:
-            if _configure() is None:
-                return None
+            count_frames = accel.count_frames if _configure() else PyCounter().count_frames
             totals = self.totals
             self._state = [None, None, 0, 0, 0, self._sent_counts, self._status_counts, self._answers_writes,
                            totals._retries, totals._missing]
-            self._hook = _Hook(self._state, self.hand)
+            self._hook = _Hook(count_frames, self._state, self.hand)
         return self._state
 
     def expire(self) -> List[Record]:

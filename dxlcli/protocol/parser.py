@@ -108,9 +108,9 @@ class StreamParser:
         self._buf = b""  # bytes, not a bytearray: slices of it are the events' raw bytes, copied once
         self._base = 0  # stream offset of _buf[0]
         self._reason: Optional[str] = None  # why the pending garbage run was rejected
-        # --summary's counter (capture.counting), when the C speed-up may count packets instead of
-        # building them: ``state`` for the C code, ``hand(events)`` for the events before each run it
-        # counts. None: every packet is an event.
+        # --summary's counter (capture.counting), when it may count packets instead of building them:
+        # ``count_frames`` (the C speed-up's, or capture.count_loop's in pure Python) with its ``state``,
+        # and ``hand(events)`` for the events before each run it counts. None: every packet is an event.
         self.counting: Any = None
 
     @property
@@ -160,10 +160,10 @@ class StreamParser:
         pos = 0  # start of unconsumed bytes (garbage run so far: buf[pos:scan])
         scan = 0
         take_frames = accel.take_frames
-        counting = self.counting if take_frames is not None else None
-        count_frames = accel.count_frames
+        counting = self.counting
+        count_frames = counting.count_frames if counting is not None else None
         while True:
-            if scan == pos and take_frames is not None:
+            if scan == pos and (take_frames is not None or counting is not None):
                 # the C speed-up takes the run of clean packets starting here; anything
                 # else (garbage, bad header or CRC, a packet not complete) comes below.
                 # With ``counting`` (capture.counting) it counts the common ones instead.
@@ -377,6 +377,24 @@ def _prefix_crc(buf: bytes, idx: int, key: int, stop: int) -> int:
             _PREFIX_CRC.clear()
         crc = _PREFIX_CRC[key] = crc16_at(buf, idx, stop)
     return crc
+
+
+def frame_of(buf: bytes, start: int, end: int, base: int) -> Frame:
+    """The Frame of the clean, unstuffed 2.0 packet ``buf[start:end]``, as ``_parse`` builds it (for a counter
+    that skipped building it and needs it after all: capture.count_loop)."""
+    raw = buf[start:end]
+    if raw[7] == 0x55:
+        packet = _new(StatusPacket)
+        fields = packet.__dict__
+        fields["servo_id"], fields["error"], fields["params"] = raw[4], raw[8], raw[9:-2]
+    else:
+        packet = _new(InstructionPacket)
+        fields = packet.__dict__
+        fields["servo_id"], fields["instruction"], fields["params"] = raw[4], raw[7], raw[8:-2]
+    frame = _new(Frame)
+    fields = frame.__dict__
+    fields["packet"], fields["raw"], fields["offset"], fields["stuffed"] = packet, raw, base + start, False
+    return frame
 
 
 def clean_status(raw: bytes, servo_id: int, data_length: int, max_length: int = DEFAULT_MAX_LENGTH) -> Optional[StatusPacket]:
