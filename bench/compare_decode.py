@@ -33,7 +33,8 @@ from typing import Dict, List, Optional, Tuple
 AFTER = Path(__file__).resolve().parents[1]
 STREAMS = ("pairs", "loop", "mixed")
 STAGES = [f"{stage}:{path}" for stage in ("parse", "summary", "full", "json", "text", "errors") for path in ("c", "python")]
-INSTRUCTION_STAGES = [(s, st, p) for s in ("pairs", "loop") for st, p in (("summary", "c"), ("full", "c"), ("full", "python"), ("text", "c"))]
+INSTRUCTION_STAGES = [(s, st, p) for s in ("pairs", "loop")
+                      for st, p in (("summary", "c"), ("summary", "python"), ("full", "c"), ("full", "python"), ("text", "c"))]
 INSTRUCTION_STAGES += [("mixed", "summary", "c"), ("mixed", "full", "c")]
 BUS_MB_S = 1.05
 

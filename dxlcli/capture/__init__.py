@@ -16,6 +16,7 @@ and what a capture says, from its records:
     filters.py    EntryFilter: --id, --instruction, --item, --errors-only
     summary.py    CaptureSummary: the --summary counters
     counting.py   CountingStream: --summary's common exchanges counted with no record made
+    count_loop.py PyCounter: the same counting inside the parser's loop, no event made (C's twin)
     shapes.py     ShapeRenderer: repeated packet shapes written from templates (text and JSON)
     templated.py  TemplatedStream: every packet written, the common exchanges from templates with no record made
     run.py        DecodeRun: records in, selected entries out, counted

@@ -14,7 +14,7 @@ event for them:
 It stops at the first byte that is anything else and returns that position;
 the parser then makes the event, and hands it (``CountingStream.hand``) to
 the general path before counting goes on, so the counts are made in stream
-order. What makes it faster than the events' path (2.3-2.7x fewer
+order. What makes it faster than the events' path (2.3-2.8x fewer
 instructions a byte on the bench streams, docs/performance.md section 8): no
 objects per packet; a cache of the headers seen (bytes 1-8 as one number:
 whether the parser takes the header, and its prefix CRC, in one lookup); a

@@ -11,6 +11,7 @@ mode: the command chooses its own (the C speed-ups when they are built).
 from __future__ import annotations
 
 import json
+import os
 import subprocess
 import sys
 
@@ -40,13 +41,16 @@ def test_dxl_frame_decode_writes_what_the_general_path_writes(tmp_path, mode):
         assert len(json.loads(done.stdout)) > 3000
 
 
-def test_dxl_frame_decode_summary_is_the_general_paths_document(tmp_path):
-    """From the outside: the installed command's --summary equals what the general path counts."""
-    data = retries_and_silence() + _bench("mixed", 80_000)
+@pytest.mark.parametrize("pure", ["", "1"], ids=["as-installed", "pure-python"])
+def test_dxl_frame_decode_summary_is_the_general_paths_document(tmp_path, pure):
+    """From the outside: the installed command's --summary equals what the general path counts, with the C
+    speed-ups where they are built and without them (capture.count_loop), as with no compiler at install."""
+    data = retries_and_silence() + _bench("mixed", 80_000) + _bench("loop", 40_000)
     capture = tmp_path / "capture.bin"
     capture.write_bytes(data)
+    env = {**os.environ, "DXLCLI_PURE_PYTHON": pure}
     done = subprocess.run([sys.executable, "-m", "dxlcli", "frame", "decode", "--file", str(capture), "--summary", "--json"],
-                          capture_output=True, text=True, timeout=60)
+                          capture_output=True, text=True, timeout=60, env=env)
     assert done.returncode == 1, done.stderr  # the stream has damaged packets
     document = json.loads(done.stdout)
     expected = counted_generally(counting_cut(data, range(65536, len(data), 65536)))[1]
