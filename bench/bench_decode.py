@@ -193,6 +193,7 @@ def _decoded(data: bytes, mode: str, summary: bool = False, errors: bool = False
     writer.out = sink = _Sink()
     source = CaptureSource(((c, None) for c in chunks(data)), "bench")
     extra = {"texts": writer} if "texts" in inspect.signature(decode_source).parameters else {}  # older code: per entry
+    extra["protocol"] = "auto"  # the command's default
     selected = EntryFilter(errors_only=True, namer=namer) if errors else None
     run = decode_source(source, writer.write, namer, selected, summary=summary, **extra)
     if summary:

@@ -37,7 +37,7 @@ from typing import Any, List, Optional, Tuple
 
 from dxlcli.capture.count_loop import _COUNT, _FAST, _INDEX, _LAST, _SIZE, PyCounter
 from dxlcli.capture.pairing import _ANY, _READS, _REPLY_OF, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, _Exchange, Record, RecordStream
-from dxlcli.capture.protocols import Protocol, may_mix
+from dxlcli.capture.protocols import AutoParser, Protocol, may_mix
 from dxlcli.capture.summary import CaptureSummary
 from dxlcli.protocol import Frame, Instruction, InstructionPacket, Reply, StatusPacket, StreamParser, accel
 
@@ -100,16 +100,19 @@ class CountingStream(RecordStream):
         general path holds an exchange, the counter counts nothing (``_FAST`` is
         False), so each packet goes to the general path until the exchange closes.
         """
-        if marks or self.timeline is not None or self.parser.__class__ is not StreamParser:
+        parser = self.parser
+        if parser.__class__ is AutoParser:  # --protocol auto, the default: once it settled on 2.0, its 2.0 parser
+            parser = parser.settled_2
+        if marks or self.timeline is not None or parser.__class__ is not StreamParser:
             return super().feed(data, marks)
         self._counting_state()
         self.bytes_in += len(data)
         self._to_state()
-        self.parser.counting = self._hook
+        parser.counting = self._hook
         try:
-            events = self.parser.feed(data)
+            events = parser.feed(data)
         finally:
-            self.parser.counting = None
+            parser.counting = None
             self._from_state()
         return self._push(events) if events else []
 

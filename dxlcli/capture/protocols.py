@@ -83,6 +83,14 @@ class AutoParser:
     def buffered(self) -> int:
         return self._active.buffered
 
+    @property
+    def settled_2(self) -> Optional[StreamParser]:
+        """The 2.0 parser every byte now goes to, once the window held no 1.0 packet; None while deciding or once
+        mixed. Feeding it is feeding this parser (capture.counting gives it its counter)."""
+        if self._deciding or self.mixed:
+            return None
+        return self._active
+
     def wanted(self) -> int:
         return self._active.wanted()
 

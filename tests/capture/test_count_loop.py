@@ -168,3 +168,27 @@ def test_a_small_capture_is_counted_without_building_the_wide_crc_table(both_par
     env = {**__import__("os").environ, "DXLCLI_PURE_PYTHON": "1"}
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, env=env, timeout=60, check=True)
     assert out.stdout.split() == ["6", "6", "True"]
+
+
+@pytest.mark.parametrize("name", ["pairs", "loop"])
+def test_with_protocol_auto_the_parser_counts_once_the_capture_proved_2_0(name, monkeypatch):
+    # `dxl frame decode`'s default: the first 64 KiB decide (events), then its 2.0 parser counts
+    data = _bench(name, 400_000)
+    chunks = cut(data, range(65536, len(data), 65536))
+    handed = watched_events(monkeypatch)
+    got = counted(chunks, protocol="auto")
+    monkeypatch.undo()
+    assert got == general(chunks, protocol="auto") == general(chunks)
+    assert len(handed) < len(parse_all(data)) * 0.4  # the first two chunks, about a third
+
+
+def test_with_protocol_auto_a_1_0_packet_in_the_window_keeps_the_events_path(monkeypatch):
+    from dxlcli.protocol import protocol1 as p1
+
+    data = p1.encode(p1.read(1, 43, 1)) + p1.encode_status(p1.status(1, 0, b"\x20")) + _bench("loop", 200_000)
+    chunks = cut(data, range(65536, len(data), 65536))
+    handed = watched_events(monkeypatch)
+    got = counted(chunks, protocol="auto")
+    monkeypatch.undo()
+    assert got == general(chunks, protocol="auto")
+    assert len(handed) == got[0]  # mixed: every packet an event (and record)
