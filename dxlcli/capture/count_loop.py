@@ -139,7 +139,8 @@ class PyCounter:
             if is_status:
                 if not waiting or expected[answered] != servo_id:
                     break
-                # the CRC: the header prefix's from the cache, then the rest two bytes a step
+                # the CRC: the header prefix's from the cache, then the rest two bytes a step (parser._parse's
+                # step, inlined as there: a call per packet costs about a tenth of this loop)
                 stop = end - 2
                 i = pos + 9
                 span = stop - i

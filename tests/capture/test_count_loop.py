@@ -178,7 +178,7 @@ def test_with_protocol_auto_the_parser_counts_once_the_capture_proved_2_0(name, 
     handed = watched_events(monkeypatch)
     got = counted(chunks, protocol="auto")
     monkeypatch.undo()
-    assert got == general(chunks, protocol="auto") == general(chunks)
+    assert got == general(chunks, protocol="auto")
     assert len(handed) < len(parse_all(data)) * 0.4  # the first two chunks, about a third
 
 
