@@ -35,8 +35,8 @@ from typing import Dict, List, Optional, Tuple, Union
 from dxlcli.capture.pairing import _READS, _REPLY_OF, CRC_ERROR, SHAPE_LIMIT
 from dxlcli.protocol import Instruction, Reply
 from dxlcli.protocol import crc as _crc
-from dxlcli.protocol.crc import _TABLE, crc16_at, wide_table
-from dxlcli.protocol.parser import _MAX_UNROLLED, _PREFIX_CRC, _WIDE_BUFFER, _WORDS_AT, _prefix_crc, frame_of
+from dxlcli.protocol.crc import crc16_at, crc16_from, wide_table
+from dxlcli.protocol.parser import _PREFIX_CRC, _WIDE_BUFFER, _prefix_crc, frame_of
 from dxlcli.protocol.stuffing import STUFFED
 
 # the slots of CountingStream's state list, in the C code's order (count_frames in protocol/_speedups.c)
@@ -115,8 +115,6 @@ class PyCounter:
             self._max_length = max_length
         heads = self._heads
         head = _HEAD
-        words = _WORDS_AT
-        table = _TABLE
         n = len(buf)
         wide = _crc._WIDE if _crc._WIDE is not None or n < _WIDE_BUFFER else wide_table()  # as the parser does
         find = buf.find
@@ -139,21 +137,9 @@ class PyCounter:
             if is_status:
                 if not waiting or expected[answered] != servo_id:
                     break
-                # the CRC: the header prefix's from the cache, then the rest two bytes a step (parser._parse's
-                # step, inlined as there: a call per packet costs about a tenth of this loop)
+                # the CRC: the header prefix's from the cache, then the rest (the parser's step)
                 stop = end - 2
-                i = pos + 9
-                span = stop - i
-                if span & 1:
-                    crc = ((crc << 8) & 0xFFFF) ^ table[(crc >> 8) ^ buf[i]]
-                    i += 1
-                if span > 1:
-                    if wide is None or span > _MAX_UNROLLED:
-                        crc = crc16_at(buf, i, stop, crc)
-                    else:
-                        for word in words[span >> 1](buf, i):
-                            crc = wide[crc ^ word]
-                if crc != buf[stop] | (buf[stop + 1] << 8):
+                if crc16_from(buf, pos + 9, stop, crc, wide) != buf[stop] | (buf[stop + 1] << 8):
                     break
                 if servo_id != _BROADCAST:  # a fast reply (status from 0xFE) is sent unstuffed
                     if stuff_at < pos + 7:

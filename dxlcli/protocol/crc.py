@@ -74,6 +74,27 @@ def crc16(data: bytes, crc: int = 0) -> int:
     return crc
 
 
+# spans up to this many bytes go through a cached word unpacker in crc16_from
+_MAX_UNROLLED = 64
+_WORDS_AT = [None] + [struct.Struct(f">{count}H").unpack_from for count in range(1, _MAX_UNROLLED // 2 + 1)]
+
+
+def crc16_from(data: bytes, start: int, stop: int, crc: int, wide: Optional[List[int]]) -> int:
+    """The CRC of ``data[start:stop]`` continuing from ``crc``: the stream parsers' step after a cached header prefix
+    (protocol.parser, capture.count_loop). ``wide``: the two-byte table, or None for a byte at a time (a short
+    buffer, where building the table would cost more than it saves)."""
+    span = stop - start
+    if span & 1:
+        crc = ((crc << 8) & 0xFFFF) ^ _TABLE[(crc >> 8) ^ data[start]]
+        start += 1
+    if span > 1:
+        if wide is None or span > _MAX_UNROLLED:
+            return crc16_at(data, start, stop, crc)
+        for word in _WORDS_AT[span >> 1](data, start):
+            crc = wide[crc ^ word]
+    return crc
+
+
 def crc16_at(data: bytes, start: int, stop: int, crc: int = 0) -> int:
     """The CRC of ``data[start:stop]`` (continuing from ``crc``) without copying the span."""
     table = _TABLE

@@ -35,7 +35,7 @@ from typing import Any, Dict, List, Optional, Union
 
 from dxlcli.protocol import accel
 from dxlcli.protocol import crc as _crc
-from dxlcli.protocol.crc import _TABLE, crc16, crc16_at, wide_table
+from dxlcli.protocol.crc import crc16, crc16_at, crc16_from, wide_table
 from dxlcli.protocol.instructions import BROADCAST_ID, Instruction
 from dxlcli.protocol.packets import InstructionPacket, Packet, StatusPacket
 from dxlcli.protocol.stuffing import STUFFED, unstuff
@@ -46,8 +46,6 @@ _new = object.__new__
 _PREFIX_CRC: Dict[int, int] = {}
 _PREFIX_CACHE_SIZE = 1 << 16
 _HEAD = struct.Struct("<BBHB").unpack_from  # reserved, ID, LEN, INST after FF FF FD
-_MAX_UNROLLED = 64  # CRC spans up to this many bytes go through a cached word unpacker
-_WORDS_AT = [None] + [struct.Struct(f">{count}H").unpack_from for count in range(1, _MAX_UNROLLED // 2 + 1)]
 _WIDE_BUFFER = 512  # from this buffer size on, build the two-byte CRC table (once, ~5 ms)
 DEFAULT_MAX_LENGTH = 0xFFFF
 GARBAGE_FLUSH = 1 << 16
@@ -152,10 +150,8 @@ class StreamParser:
         find = buf.find
         base = self._base
         max_length = self.max_length
-        table = _TABLE
         wide = _crc._WIDE if _crc._WIDE is not None or n < _WIDE_BUFFER else wide_table()
         prefixes = _PREFIX_CRC
-        words = _WORDS_AT
         stuff_at = -1  # first FF FF FD FD at or after the packet's INST (n: none)
         pos = 0  # start of unconsumed bytes (garbage run so far: buf[pos:scan])
         scan = 0
@@ -216,7 +212,7 @@ class StreamParser:
                 self._flush_garbage(events, buf, pos, idx)
             elif self._reason is not None:
                 self._reason = None
-            # CRC: the first 8 bytes (9 with a status's error byte) from the cache, then the rest
+            # CRC: the first 8 bytes (9 with a status's error byte) from the cache, then the rest (crc16_from)
             stop = end - 2
             if instruction == 0x55:
                 i = idx + 9
@@ -227,16 +223,7 @@ class StreamParser:
             crc = prefixes.get(key)
             if crc is None:
                 crc = _prefix_crc(buf, idx, key, i)
-            span = stop - i
-            if span & 1:
-                crc = ((crc << 8) & 0xFFFF) ^ table[(crc >> 8) ^ buf[i]]
-                i += 1
-            if span > 1:
-                if wide is None or span > _MAX_UNROLLED:
-                    crc = crc16_at(buf, i, stop, crc)
-                else:
-                    for word in words[span >> 1](buf, i):
-                        crc = wide[crc ^ word]
+            crc = crc16_from(buf, i, stop, crc, wide)
             if crc != buf[stop] | (buf[stop + 1] << 8):
                 if end == n and not final and buf.endswith(HEADER3):
                     # FF FF FD ends the span: whether a header starts inside it (resume

@@ -25,6 +25,15 @@ def test_crc_matches_bitwise_reference_and_continues(data, split):
     assert crc16(data[split:], crc16(data[:split])) == crc16(data)
 
 
+@given(st.binary(max_size=200), st.integers(0, 200), st.integers(0, 200), st.integers(0, 0xFFFF), st.booleans())
+def test_the_parsers_crc_step_is_the_crc_of_the_span(data, start, stop, crc, wide):
+    # crc16_from: the step protocol.parser and capture.count_loop take after a cached header prefix
+    from dxlcli.protocol.crc import crc16_from, wide_table
+
+    start, stop = min(start, len(data)), min(max(start, stop), len(data))
+    assert crc16_from(data, start, stop, crc, wide_table() if wide else None) == crc16(data[start:stop], crc)
+
+
 def test_stuffing_examples():
     assert stuff(b"\xff\xff\xfd") == b"\xff\xff\xfd\xfd"
     assert stuff(b"\xff\xff\xff\xfd\x00") == b"\xff\xff\xff\xfd\xfd\x00"
