@@ -17,9 +17,9 @@ garbage run longer than ``GARBAGE_FLUSH`` bytes is reported in pieces so memory
 stays bounded. Imports only the stdlib.
 
 Speed: ``_parse`` is the hot path of decoding captures (see bench/): the header
-checks and the CRC are inlined, the CRC of a header prefix is cached, and the
-events are built without the frozen dataclasses' ``__init__`` (same objects,
-equal and hashable as before). The buffer is ``bytes``, so each packet's raw
+checks are inlined, the CRC of a header prefix is cached (the rest is
+``crc.crc16_from``, two bytes a step), and the events are built without the
+frozen dataclasses' ``__init__`` (same objects, equal and hashable as before). The buffer is ``bytes``, so each packet's raw
 bytes and params are one slice each.
 
 ``clean_status`` is the parser's shortcut for one reply read whole (the Bus's
@@ -162,7 +162,8 @@ class StreamParser:
             if scan == pos and (take_frames is not None or counting is not None):
                 # the C speed-up takes the run of clean packets starting here; anything
                 # else (garbage, bad header or CRC, a packet not complete) comes below.
-                # With ``counting`` (capture.counting) it counts the common ones instead.
+                # With ``counting`` (capture.counting), its counter (C's or Python's)
+                # counts the common ones instead.
                 if counting is not None:
                     if events:  # the counter takes these now, so that what follows is counted after them
                         counting.hand(events)
@@ -367,17 +368,12 @@ def _prefix_crc(buf: bytes, idx: int, key: int, stop: int) -> int:
 
 
 def frame_of(buf: bytes, start: int, end: int, base: int) -> Frame:
-    """The Frame of the clean, unstuffed 2.0 packet ``buf[start:end]``, as ``_parse`` builds it (for a counter
-    that skipped building it and needs it after all: capture.count_loop)."""
+    """The Frame of the clean, unstuffed 2.0 instruction ``buf[start:end]``, as ``_parse`` builds it (for a counter
+    that skipped building it and needs it after all: capture.count_loop's open request)."""
     raw = buf[start:end]
-    if raw[7] == 0x55:
-        packet = _new(StatusPacket)
-        fields = packet.__dict__
-        fields["servo_id"], fields["error"], fields["params"] = raw[4], raw[8], raw[9:-2]
-    else:
-        packet = _new(InstructionPacket)
-        fields = packet.__dict__
-        fields["servo_id"], fields["instruction"], fields["params"] = raw[4], raw[7], raw[8:-2]
+    packet = _new(InstructionPacket)
+    fields = packet.__dict__
+    fields["servo_id"], fields["instruction"], fields["params"] = raw[4], raw[7], raw[8:-2]
     frame = _new(Frame)
     fields = frame.__dict__
     fields["packet"], fields["raw"], fields["offset"], fields["stuffed"] = packet, raw, base + start, False
