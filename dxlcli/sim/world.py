@@ -25,7 +25,6 @@ from __future__ import annotations
 import os
 import random
 import struct
-import tempfile
 import threading
 import time
 from dataclasses import dataclass, field
@@ -508,6 +507,8 @@ class SimBus:
 
     def save(self) -> None:
         """Write the bus file atomically (a crash never leaves half a file)."""
+        import tempfile  # here, not at the top: it loads shutil and the compressors, 9 ms of a command that only reads
+
         import yaml
 
         assert self.path is not None
