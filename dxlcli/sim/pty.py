@@ -369,7 +369,9 @@ def warm_up(bus: SimBus, stagger: str = "back-to-back") -> None:
 
     The CRC's 65,536-entry table (20-45 ms to build, first needed by a reply of
     16 bytes or more), the parser, status and Fast Read encoders, registry
-    lookups cached on first use and the imports of the reply path: each kind of
+    lookups cached on first use and the imports of the reply path (a reply to a
+    write that changes EEPROM waits for the bus file's save: yaml's and
+    tempfile's imports and the dumper are warmed too): each kind of
     read (ping, broadcast ping, read, sync, bulk and fast reads, a bad CRC; on
     Protocol 1.0 servos ping, read, bulk read and a bad checksum; a ping to each
     ping-only 1.0 device) is answered once by a twin of ``bus``: the same models,
@@ -378,10 +380,17 @@ def warm_up(bus: SimBus, stagger: str = "back-to-back") -> None:
     each model at each rate, per protocol.
     """
     crc.wide_table()
+    import importlib
+
+    import yaml
+
+    importlib.import_module("tempfile")  # a save's imports: a first EEPROM write would pay them before its reply
+
     from dxlcli.protocol import protocol1
     from dxlcli.sim import busfile
 
     document = bus.to_document()
+    yaml.safe_dump(document, sort_keys=False)  # the dumper's first use, as a save makes it
     kept: List[Tuple[int, dict]] = []  # (protocol, entry); to_document lists the servos in bus.servos' order
     for entry, servo in zip(document["servos"], bus.servos):  # one of each model at each rate, each ID once per protocol
         if all(protocol != servo.protocol or ((other["model"], other["baud"]) != (entry["model"], entry["baud"])

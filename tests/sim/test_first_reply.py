@@ -2,7 +2,9 @@
 
 The first reply of 16 bytes or more used to wait while the CRC's 65,536-entry
 table was built (20-45 ms), so ROBOTIS' SDK (dynamixel-sdk 4.1.0, about 34 ms
-of patience) lost the first Fast Sync Read of a fresh server. Here each group
+of patience) lost the first Fast Sync Read of a fresh server; the first write
+that changes EEPROM waited for the bus file's first save (yaml's import and
+dumper, tempfile's import) in the same way. Here each group
 read is the first request of a new server, sent as soon as it has printed its
 device, with the SDK's own timeouts (its LATENCY_TIMER is left at 16 ms).
 The in-process tests pin what makes that so: ``open()`` warms the reply path
@@ -22,6 +24,7 @@ sdk = pytest.importorskip("dynamixel_sdk")
 pytestmark = pytest.mark.skipif(sys.platform == "win32", reason="pseudo-terminals are posix only")
 
 PRESENT_POSITION, PRESENT_VOLTAGE, PRESENT_TEMPERATURE = 132, 144, 146
+TEMPERATURE_LIMIT = 31  # EEPROM, 1 byte (X series)
 BAUD = 57600
 BENCH = [{"id": 1, "model": "XM430-W350", "baud": BAUD}, {"id": 2, "model": "XL430-W250", "baud": BAUD}]
 
@@ -47,12 +50,19 @@ def bulk(fast):
     return read
 
 
+def eeprom_write(port, ph):
+    # a change of EEPROM is saved to the bus file before the reply: yaml's and tempfile's first use
+    result, error = ph.write1ByteTxRx(port, 1, TEMPERATURE_LIMIT, 75)
+    return result, [error]
+
+
 @pytest.mark.parametrize("first_read, values", [
     (fast_sync_read, [2048, 2048]),
     (bulk(fast=False), [2048, 120]),
     (sync_read, [2048, 2048]),
     (bulk(fast=True), [2048, 120]),
-], ids=["fast sync read", "bulk read", "sync read", "fast bulk read"])
+    (eeprom_write, [0]),
+], ids=["fast sync read", "bulk read", "sync read", "fast bulk read", "eeprom write"])
 def test_the_sdks_first_group_read_on_a_fresh_server_succeeds(tmp_path, first_read, values):
     busfile = tmp_path / "bench.yaml"
     busfile.write_text(yaml.safe_dump({"servos": BENCH}))
@@ -66,6 +76,8 @@ def test_the_sdks_first_group_read_on_a_fresh_server_succeeds(tmp_path, first_re
             port.closePort()
         assert result == sdk.COMM_SUCCESS, sdk.PacketHandler(2.0).getTxRxResult(result)
         assert data == values
+        if first_read is eeprom_write:
+            assert yaml.safe_load(busfile.read_text())["servos"][0]["values"]["Temperature Limit"] == 75
     finally:
         stop(process)
         process.stdout.close()
@@ -147,3 +159,21 @@ def test_a_request_written_in_pieces_is_answered_after_its_whole_length_on_the_w
         server.stop()
         thread.join(timeout=5)
         server.close()
+
+
+def test_warming_up_pays_for_a_saves_imports_which_a_command_that_only_reads_never_makes(bench_bus):
+    # a fresh process: tempfile (shutil, the compressors) is not loaded by a bus file's load, only by a save,
+    # and `dxl sim serve` loads it before it serves, so a first EEPROM write is answered in time
+    import subprocess
+
+    code = (
+        "import sys\n"
+        "from dxlcli.sim.busfile import load_bus_file\n"
+        "from dxlcli.sim import pty\n"
+        f"bus = load_bus_file({str(bench_bus.path)!r})\n"
+        "before = 'tempfile' in sys.modules\n"
+        "pty.warm_up(bus)\n"
+        "print(before, 'tempfile' in sys.modules)\n"
+    )
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=60, check=True)
+    assert done.stdout.split() == ["False", "True"]
