@@ -38,12 +38,14 @@ from typing import Any, Callable, Dict, List, Optional, Sequence, Tuple
 
 from dxlcli.capture.decode import Entry, _read_layout, _shown, entry_is_clean, record_entry
 from dxlcli.capture.pairing import Record
-from dxlcli.protocol import Frame, Instruction, InstructionPacket, StatusPacket, accel
+from dxlcli.protocol import INSTRUCTIONS, Frame, Instruction, InstructionPacket, StatusPacket, accel
 
 SHAPE_LIMIT = 4096  # shapes kept; past it the cache starts over (a stream of ever new shapes gains nothing from it)
 _SYNC_WRITE = int(Instruction.SYNC_WRITE)
 _READ_CODES = frozenset(int(code) for code in (Instruction.READ, Instruction.SYNC_READ, Instruction.BULK_READ))
 _DECODED_BY_REQUEST = _READ_CODES | {int(Instruction.PING)}  # a status answering these is read in the light of the request
+# the instructions a status acknowledges, read from its own bytes (ack_text): neither a read nor a Ping
+_ACKED = frozenset(code for code, info in INSTRUCTIONS.items() if not info.is_read and code not in _DECODED_BY_REQUEST)
 _JSON_WHOLE = re.compile(r'"\\u0000([^\\]+)\\u0000"')  # a marker that is a whole JSON value (quotes included)
 _JSON_INNER = re.compile(r"\\u0000([^\\]+)\\u0000")  # a marker inside a JSON string
 _MARK = re.compile("\x00([^\x00]+)\x00")  # a marker in text

@@ -32,13 +32,10 @@ from typing import Any, Dict, List, Optional, Tuple, Union
 from dxlcli.capture.decode import _read_layout
 from dxlcli.capture.pairing import _ANY, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, SHAPE_LIMIT, _Exchange, Record, RecordStream
 from dxlcli.capture.protocols import Protocol, may_mix
-from dxlcli.capture.shapes import _READ_CODES, _SYNC_WRITE, ShapeRenderer, _replies_json, _ReplyShape
-from dxlcli.protocol import INSTRUCTIONS, Frame, Instruction, InstructionPacket, StatusPacket
+from dxlcli.capture.shapes import _ACKED, _READ_CODES, _SYNC_WRITE, ShapeRenderer, _replies_json, _ReplyShape
+from dxlcli.protocol import Frame, InstructionPacket, StatusPacket
 
 _new = object.__new__
-_PING = int(Instruction.PING)
-# an instruction whose replies are acknowledgements, read from their own bytes (capture.shapes' ack_text)
-_ACKED = frozenset(code for code, info in INSTRUCTIONS.items() if not info.is_read and code != _PING)
 # a request written here: (the IDs it expects in order, the span read of each (None for an acknowledgement), is it a
 # read, per reply the _ReplyShape of each form met: error | size << 8 | stuffed << 24 | namer version << 25)
 _Plan = Tuple[Tuple[int, ...], Optional[Tuple[Tuple[int, int], ...]], bool, Tuple[Dict[int, Any], ...]]
