@@ -30,10 +30,10 @@ capture.pairing.
 from __future__ import annotations
 
 import struct
-from typing import Dict, List, Optional, Tuple, Union
+from typing import Any, Dict, List, Optional, Set, Tuple, Union
 
-from dxlcli.capture.pairing import _READS, _REPLY_OF, CRC_ERROR, SHAPE_LIMIT
-from dxlcli.protocol import Instruction, Reply
+from dxlcli.capture.pairing import _ANY, _READS, CRC_ERROR, SHAPE_LIMIT, expected_replies
+from dxlcli.protocol import Instruction
 from dxlcli.protocol import crc as _crc
 from dxlcli.protocol.crc import crc16_at, crc16_from, wide_table
 from dxlcli.protocol.parser import _PREFIX_CRC, _WIDE_BUFFER, _prefix_crc, frame_of
@@ -46,7 +46,6 @@ _MAGIC = 0x00FDFF  # FF FD 00 after the first FF, little-endian
 _HEADS_LIMIT = 4096
 _STATUS_CODE = int(Instruction.STATUS)
 _BROADCAST = 0xFE
-_PING, _SYNC_READ = int(Instruction.PING), int(Instruction.SYNC_READ)
 _NOT_COUNTED = None  # a known instruction this does not count (a broadcast Ping): the parser's
 # what an instruction is to count: (the IDs it implies replies from, in order; whether it is a read), or _NOT_COUNTED
 _Shape = Optional[Tuple[Tuple[int, ...], bool]]
@@ -55,27 +54,21 @@ _Shape = Optional[Tuple[Tuple[int, ...], bool]]
 _Head = Tuple[bool, int, int, int, int]
 
 
-# what each instruction code implies (pairing's _REPLY_OF as small numbers: an enum's members are slow to look up)
-_UNKNOWN, _NONE, _ONE, _PER_ID, _COMBINED = range(5)
-_KIND_OF = {Reply.NONE: _NONE, Reply.STREAM: _NONE, Reply.ONE: _ONE, Reply.PER_ID: _PER_ID, Reply.COMBINED: _COMBINED}
-_KINDS = [_KIND_OF[_REPLY_OF[code]] if code in _REPLY_OF else _UNKNOWN for code in range(256)]
-
-
-def _implied(servo_id: int, code: int, params: bytes) -> Optional[Tuple[int, ...]]:
-    """The IDs a good 2.0 instruction implies replies from, in order (capture.pairing.expected_replies); None for a
-    broadcast Ping (anyone may answer)."""
-    kind = _KINDS[code]
-    if kind == _ONE or kind == _UNKNOWN:  # an unknown instruction: a servo answers it with Instruction Error
-        if servo_id == _BROADCAST:
-            return None if code == _PING and kind == _ONE else ()
-        return (servo_id,)
-    if kind == _PER_ID:
-        if code == _SYNC_READ:
-            return tuple(params[4:]) if len(params) >= 5 else ()
-        return tuple(params[0::5]) if params and len(params) % 5 == 0 else ()
-    if kind == _COMBINED:
-        return (_BROADCAST,)
-    return ()
+def close_early(sent: Any, retries: Any, missing: Any, answers_writes: Set[int], request_raw: bytes, retry: bool,
+                expected: Tuple[int, ...], answered: int, is_read: bool) -> bool:
+    """Count an exchange that closes before all its replies came (a new instruction, or the line went quiet):
+    its request, its retry, and each reply missing from an ID that would have sent it; return whether it failed.
+    Both counting paths' (PyCounter, CountingStream._close_fast), as the C code's close_exchange."""
+    servo_id = request_raw[4]
+    sent[(servo_id << 8) | request_raw[7]] += 1
+    if retry:
+        retries[servo_id] += 1
+    failed = False
+    for missing_id in expected[answered:]:
+        if is_read or missing_id in answers_writes:  # a write unanswered by an ID that answers no writes is not missing
+            missing[missing_id] += 1
+            failed = True
+    return failed
 
 
 class PyCounter:
@@ -177,7 +170,8 @@ class PyCounter:
             if shape is None:  # a broadcast Ping: the general path (any ID may answer)
                 break
             if open_:
-                last_failed = self._close(state, request_raw, retry, expected, answered, is_read)
+                last_failed = close_early(sent, state[_RETRIES], state[_MISSING], state[_WRITES], request_raw, retry,
+                                          expected, answered, is_read)
                 size += len(request_raw)
                 count += 1
                 has_last, last_raw, last_index = True, request_raw, request_index
@@ -242,26 +236,10 @@ class PyCounter:
             return False
         if buf.find(STUFFED, pos + 7, stop) >= 0:
             return False
-        implied = _implied(servo_id, instruction, raw[8:-2])
-        shape = _NOT_COUNTED if implied is None else (implied, instruction in _READS)
+        implied = expected_replies(frame_of(buf, pos, stop + 2, 0))  # (once per new request bytes: cached below)
+        shape = _NOT_COUNTED if implied == [_ANY] else (tuple(implied), instruction in _READS)
         known = self._known
         if len(known) >= SHAPE_LIMIT:
             known.clear()
         known[raw] = shape
         return shape
-
-    @staticmethod
-    def _close(state: list, request_raw: bytes, retry: bool, expected: Tuple[int, ...], answered: int,
-               is_read: bool) -> bool:
-        """Close the open exchange before all its replies came (CountingStream._close_fast); return whether it failed."""
-        servo_id = request_raw[4]
-        state[_SENT][(servo_id << 8) | request_raw[7]] += 1
-        if retry:
-            state[_RETRIES][servo_id] += 1
-        answers_writes, missing = state[_WRITES], state[_MISSING]
-        failed = False
-        for missing_id in expected[answered:]:
-            if is_read or missing_id in answers_writes:
-                missing[missing_id] += 1
-                failed = True
-        return failed

@@ -35,7 +35,7 @@ from __future__ import annotations
 from array import array
 from typing import Any, List, Optional, Tuple
 
-from dxlcli.capture.count_loop import _COUNT, _FAST, _INDEX, _LAST, _SIZE, PyCounter
+from dxlcli.capture.count_loop import _COUNT, _FAST, _INDEX, _LAST, _SIZE, PyCounter, close_early
 from dxlcli.capture.pairing import _ANY, _READS, _REPLY_OF, CAPTURE_MAX_LENGTH, CRC_ERROR, HOLD_LIMIT, _Exchange, Record, RecordStream
 from dxlcli.capture.protocols import AutoParser, Protocol, may_mix
 from dxlcli.capture.summary import CaptureSummary
@@ -240,20 +240,11 @@ class CountingStream(RecordStream):
     def _close_fast(self, request: Frame, request_index: int, retry: bool, expected: Tuple[int, ...], answered: int,
                     is_read: bool) -> Tuple[bytes, bool, int]:
         """Close the exchange counted here before all its replies came (as RecordStream._close): the new ``_last``."""
-        packet = request.packet
-        key = packet.servo_id << 8 | packet.instruction
-        self._sent_counts[key] += 1
         totals = self.totals
+        failed = close_early(self._sent_counts, totals._retries, totals._missing, self._answers_writes, request.raw, retry,
+                             expected, answered, is_read)
         totals.bytes += len(request.raw)
         self.count += 1
-        if retry:
-            totals._retries[packet.servo_id] += 1
-        answers_writes = self._answers_writes
-        failed = False
-        for servo_id in expected[answered:]:
-            if is_read or servo_id in answers_writes:
-                totals._missing[servo_id] += 1
-                failed = True
         return (request.raw, failed, request_index)
 
     def _open_general(self, request: Frame, request_index: int, retry: bool, expected: Tuple[int, ...], answered: int,

@@ -15,19 +15,15 @@ from __future__ import annotations
 import struct
 
 import pytest
-from hypothesis import given, settings
-from hypothesis import strategies as st
 
 from dxlcli.capture import counting
-from dxlcli.capture.count_loop import _implied, PyCounter
-from dxlcli.capture.pairing import _ANY, expected_replies
+from dxlcli.capture.count_loop import PyCounter
 from dxlcli.protocol import InstructionPacket, StreamParser
 from dxlcli.protocol import builders as b
 from dxlcli.protocol import encode, encode_status
 from dxlcli.protocol.fast import encode_fast_reply
 from dxlcli.protocol.parser import parse_all
 from tests.capture.test_counting import _bench, counted, cut, general
-from tests.examples import examples
 
 pytestmark = pytest.mark.usefixtures("both_parsers")
 
@@ -58,6 +54,8 @@ STOPS = {
     # an unknown instruction: the servo answers it (Instruction Error)
     "unknown instruction": encode(InstructionPacket(3, 0x77, b"\x01")) + encode_status(b.status(3, 0x02)) + READ + reply(),
     "out of order": encode(b.sync_read(132, 4, [1, 2])) + reply(2) + reply(1) + READ + reply(),
+    # a retry that is lost too, closed by the next retry (counted as a retry when it closes early)
+    "retry unanswered": READ + READ + READ + reply(),
     "too short a status": READ + b"\xff\xff\xfd\x00\x01\x03\x00\x55\x00" + READ + reply(),
 }
 
@@ -88,14 +86,6 @@ def counting_arrays():
     from array import array
 
     return array("q", bytes(8 << 16)), array("q", bytes(8 << 16))
-
-
-@settings(max_examples=examples(300), deadline=None)
-@given(st.sampled_from([0, 1, 2, 7, 100, 252, 0xFE]), st.integers(0, 255).filter(lambda code: code != 0x55), st.binary(max_size=40))
-def test_implied_replies_are_pairings(servo_id, code, params):
-    frame = parse_all(encode(InstructionPacket(servo_id, code, params)))[0]
-    expected = expected_replies(frame)
-    assert _implied(servo_id, code, params) == (None if expected == [_ANY] else tuple(expected))
 
 
 def watched_events(monkeypatch) -> list:
