@@ -274,8 +274,8 @@ class SpeedUps:
         from dxlcli.ops import entry_json
         from dxlcli.protocol import accel
 
-        named = ((accel, "take_frames"), (accel, "count_frames"), (accel, "configure_counting"), (accel, "fill_template"),
-                 (entry_json, "compact_json"))
+        points = getattr(accel, "ENTRY_POINTS", ("take_frames", "count_frames", "configure_counting", "fill_template"))
+        named = tuple((accel, name) for name in points) + ((entry_json, "compact_json"),)
         self.switches = [(module, name) for module, name in named if hasattr(module, name)]
         self.built = [getattr(module, name) for module, name in self.switches]
 

@@ -109,8 +109,10 @@ def both_parsers(request):
 
     if request.param == "c" and accel.take_frames is None:
         pytest.skip(f"C speed-up not in use: {accel.why_not}")
-    saved = accel.take_frames, accel.count_frames, accel.configure_counting, accel.fill_template
+    saved = {name: getattr(accel, name) for name in accel.ENTRY_POINTS}
     if request.param == "python":
-        accel.take_frames = accel.count_frames = accel.configure_counting = accel.fill_template = None
+        for name in accel.ENTRY_POINTS:
+            setattr(accel, name, None)
     yield request.param
-    accel.take_frames, accel.count_frames, accel.configure_counting, accel.fill_template = saved
+    for name, function in saved.items():
+        setattr(accel, name, function)

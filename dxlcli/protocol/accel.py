@@ -33,6 +33,8 @@ count_frames: Optional[Callable[..., int]] = None  # --summary's counting in C (
 configure_counting: Optional[Callable[..., None]] = None
 fill_template: Optional[Callable[..., str]] = None  # a template's filling in C (capture.shapes); None with take_frames
 why_not: str = ""
+# the entry points above, which load() sets together (tests and benches switch them off together for pure Python)
+ENTRY_POINTS = ("take_frames", "count_frames", "configure_counting", "fill_template")
 _loaded = False  # load() ran: the parser was imported (it calls load)
 
 
@@ -77,15 +79,17 @@ def built(module_name: str, sources: Sequence[Path]) -> Tuple[Optional[ModuleTyp
 
 def load(frame: type, instruction: type, status: type, unstuff: Callable[[bytes], bytes]) -> None:
     """Called once by ``parser``, with the classes the events are built from."""
-    global take_frames, count_frames, configure_counting, fill_template, why_not, _loaded
-    take_frames, count_frames, configure_counting, fill_template, _loaded = None, None, None, None, True
+    global why_not, _loaded
+    points = globals()
+    for name in ENTRY_POINTS:
+        points[name] = None
+    _loaded = True
     speedups, why_not = built(PARSER_MODULE, PARSER_SOURCES)
     if speedups is None:
         return
     speedups.configure(frame, instruction, status, unstuff)
-    take_frames = speedups.take_frames
-    count_frames, configure_counting = speedups.count_frames, speedups.configure_counting
-    fill_template = speedups.fill_template
+    for name in ENTRY_POINTS:
+        points[name] = getattr(speedups, name)
 
 
 def status() -> str:

@@ -186,7 +186,7 @@ def test_the_installed_package_uses_its_speed_ups(tmp_path):
 def _reload_with(monkeypatch, module) -> None:
     monkeypatch.setitem(sys.modules, accel.PARSER_MODULE, module)
     monkeypatch.delenv(accel.PURE_ENV, raising=False)
-    for name in ("take_frames", "count_frames", "configure_counting", "fill_template", "why_not"):
+    for name in (*accel.ENTRY_POINTS, "why_not"):
         monkeypatch.setattr(accel, name, getattr(accel, name))  # restored after the test
     from dxlcli.protocol import parser
 
